@@ -11,14 +11,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "core/color.h"
 #include "core/error.h"
 #include "core/image_input.h"
+#include "core/png_reader.h"
 
 namespace blanch::fitting {
 namespace OIIO = OIIO_NAMESPACE;
@@ -43,7 +46,7 @@ const std::vector<float>& srgb16() {
 }
 
 template <typename T>
-void decode_rows(const std::vector<T>& raw, int nc, const std::vector<float>* lut, Image& out) {
+void decode_rows(const T* raw, int nc, const std::vector<float>* lut, Image& out) {
     tbb::parallel_for(0, out.height, [&](int y) {
         for (int x = 0; x < out.width; ++x) {
             const T* p = &raw[(size_t(y) * out.width + x) * nc];
@@ -55,6 +58,34 @@ void decode_rows(const std::vector<T>& raw, int nc, const std::vector<float>* lu
     });
 }
 
+bool has_png_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& ch : ext) ch = char(std::tolower((unsigned char)ch));
+    return ext == ".png";
+}
+
+// A .png photo through the libdeflate fast path (core/png_reader.h), ~2x faster than OIIO's
+// libpng reader, which spent most of a fit inflating; nullopt for the files it leaves to
+// OIIO, and for alpha PNGs, whose colour OIIO premultiplies by alpha on reading: the photo
+// keeps OIIO's values, bit for bit.
+std::optional<PngImage> read_png_photo(const std::string& path) {
+    if (!has_png_extension(path)) return std::nullopt;
+    std::optional<PngImage> png = read_png_fast(path);
+    if (png && png->has_alpha()) return std::nullopt;
+    return png;
+}
+
+// The same values read_photo_linear computes from OIIO's samples: 8/16-bit decode to
+// finite values, so there is nothing for its NaN check to find.
+Image linear_from_png(const PngImage& png) {
+    Image out(png.width, png.height, 3);
+    if (png.bits == 8)
+        decode_rows(png.u8.data(), png.channels, &srgb8(), out);
+    else
+        decode_rows(png.u16.data(), png.channels, &srgb16(), out);
+    return out;
+}
+
 }  // namespace
 
 static int box_factor(int iw, int ih, int w, int h);
@@ -64,7 +95,8 @@ static std::unique_ptr<OIIO::ImageInput> open_photo(const std::string& path) {
     return open_image_input(path);
 }
 
-Image read_photo_linear(const std::string& path) {
+// read_photo_linear through OpenImageIO.
+static Image read_photo_linear_oiio(const std::string& path) {
     auto in = open_photo(path);
     const OIIO::ImageSpec spec = in->spec();
     const int nc = spec.nchannels;
@@ -76,18 +108,18 @@ Image read_photo_linear(const std::string& path) {
     if (spec.format == OIIO::TypeDesc::UINT8) {
         std::vector<uint8_t> raw(n);
         if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, raw.data())) fail(*in);
-        decode_rows(raw, nc, &srgb8(), out);
+        decode_rows(raw.data(), nc, &srgb8(), out);
     } else if (spec.format == OIIO::TypeDesc::UINT16) {
         std::vector<uint16_t> raw(n);
         if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT16, raw.data())) fail(*in);
-        decode_rows(raw, nc, &srgb16(), out);
+        decode_rows(raw.data(), nc, &srgb16(), out);
     } else {
         bool is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
                         spec.format.basetype == OIIO::TypeDesc::HALF ||
                         spec.format.basetype == OIIO::TypeDesc::DOUBLE;
         std::vector<float> raw(n);
         if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, raw.data())) fail(*in);
-        decode_rows(raw, nc, nullptr, out);
+        decode_rows(raw.data(), nc, nullptr, out);
         if (!is_float)  // other integer encodings (32-bit): sRGB by convention, rare, slow path
             for (float& v : out.pixels) v = srgb_to_linear(v);
     }
@@ -95,6 +127,11 @@ Image read_photo_linear(const std::string& path) {
     for (float v : out.pixels)
         if (!std::isfinite(v)) throw InputError(path, "image holds NaN or infinite values");
     return out;
+}
+
+Image read_photo_linear(const std::string& path) {
+    if (std::optional<PngImage> png = read_png_photo(path)) return linear_from_png(*png);
+    return read_photo_linear_oiio(path);
 }
 
 namespace {
@@ -148,12 +185,32 @@ void read_boxed(OIIO::ImageInput& in, const std::string& path, OIIO::TypeDesc ty
     }
 }
 
+// read_boxed's result from a decoded PNG: the same tables and sums, in one strip.
+void box_png(const PngImage& png, int k, Image& out) {
+    if (png.bits == 8)
+        box_strip(png.u8.data(), png.width, png.channels, k, clamped_table<uint8_t>(srgb8()), 0,
+                  out.height, out);
+    else
+        box_strip(png.u16.data(), png.width, png.channels, k, clamped_table<uint16_t>(srgb16()), 0,
+                  out.height, out);
+}
+
 }  // namespace
 
 Image read_photo_analysis(const std::string& path, int resolution, int* input_width,
                           int* input_height) {
-    auto in = open_photo(path);
-    const OIIO::ImageSpec spec = in->spec();
+    // A PNG the fast path decodes is not opened with OIIO as well (a second open and header
+    // parse per photo); the spec then only carries the PNG's size and sample type.
+    const std::optional<PngImage> png = read_png_photo(path);
+    std::unique_ptr<OIIO::ImageInput> in;
+    OIIO::ImageSpec spec;
+    if (png) {
+        spec = OIIO::ImageSpec(png->width, png->height, png->channels,
+                               png->bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
+    } else {
+        in = open_photo(path);
+        spec = in->spec();
+    }
     int w, h;
     analysis_size(spec.width, spec.height, resolution, &w, &h);
     const int k =
@@ -165,18 +222,20 @@ Image read_photo_analysis(const std::string& path, int resolution, int* input_wi
         // 8/16-bit values decode to finite linear values, so the NaN check has nothing to
         // find; the general path below keeps it for float files.
         Image reduced(spec.width / k, spec.height / k, 3);
-        if (u8)
+        if (png)
+            box_png(*png, k, reduced);
+        else if (u8)
             read_boxed<uint8_t>(*in, path, OIIO::TypeDesc::UINT8, k,
                                 clamped_table<uint8_t>(srgb8()), reduced);
         else
             read_boxed<uint16_t>(*in, path, OIIO::TypeDesc::UINT16, k,
                                  clamped_table<uint16_t>(srgb16()), reduced);
-        in->close();
+        if (in) in->close();
         small = reduced.width == w && reduced.height == h ? std::move(reduced)
                                                           : resize_down(reduced, w, h);
     } else {
-        in->close();
-        Image photo = read_photo_linear(path);
+        if (in) in->close();
+        Image photo = png ? linear_from_png(*png) : read_photo_linear_oiio(path);
         clamp_reflectance(photo);
         small = downsample(photo, w, h);
     }
