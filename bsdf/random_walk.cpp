@@ -5,8 +5,8 @@
 // Classical sampling (isotropic direction, distance ∝ σt_c e^{−σt_c t}) has q_c = σt_c Tr_c(t),
 // Q_c = Tr_c(s). After the first flight a direction is instead drawn, with probability
 // kGuidedFraction, from Dwivedi's distribution p(μ) = 1/((ν0 − μ) L) about the entry's outward
-// normal n (μ = cos θ to n; or about −n, toward the far side found by the first flight, with a
-// probability rising with depth), and its distance from the stretched extinction
+// normal n (μ = cos θ to n; or about −n, toward the far side the entry's thickness tells of,
+// with a probability rising with depth), and its distance from the stretched extinction
 // σt_c (1 ∓ μ/ν0). q_c and Q_c are then the mixture over the classical and both guided
 // strategies, each weighted by its probability and its direction pdf over the isotropic one
 // (Cycles' random walk after Křivánek and d'Eon 2014 and Meng et al. 2016). That is the
@@ -38,12 +38,9 @@ Rgb transmittance(Rgb sigma_t, float t) {
 // Channel probabilities ∝ throughput · single-scattering albedo (Cycles' choice: channels
 // that will still carry energy after the next scatter get the samples). Falls back to
 // throughput alone when every channel's albedo is zero, and returns false if nothing is left.
-bool channel_pdf(Rgb throughput, Rgb sigma_s, Rgb sigma_t, Rgb* pdf) {
+bool channel_pdf(Rgb throughput, Rgb albedo, Rgb* pdf) {
     Rgb w;
-    for (int i = 0; i < 3; ++i) {
-        float albedo = sigma_t[i] > 0 ? sigma_s[i] / sigma_t[i] : 0.0f;
-        w[i] = std::abs(throughput[i] * albedo);
-    }
+    for (int i = 0; i < 3; ++i) w[i] = std::abs(throughput[i] * albedo[i]);
     float sum = w.x + w.y + w.z;
     if (!(sum > 0)) {
         w = Rgb(std::abs(throughput.x), std::abs(throughput.y), std::abs(throughput.z));
@@ -86,10 +83,10 @@ void count(WalkStats* stats, uint64_t WalkStats::*field) {
 
 }  // namespace
 
-std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Vec3 entry_ng_outward,
-                                      Vec3 dir_inside, Rgb sigma_s, Rgb sigma_t, Pcg32& rng,
-                                      int max_bounces, WalkStats* stats) {
-    if (!(dot(dir_inside, entry_ng_outward) < 0)) {
+std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
+                                      Rgb sigma_t, Pcg32& rng, int max_bounces, WalkStats* stats) {
+    const Vec3 entry_p = entry.p, dir_inside = entry.dir_inside;
+    if (!(dot(dir_inside, entry.ng_outward) < 0)) {
         count(stats, &WalkStats::rejected);
         return std::nullopt;
     }
@@ -99,7 +96,7 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Ve
     // flight is measured from entry_p and only the part deeper than eps is traced, from the
     // point of the true ray at depth eps. For grazing entry that point is capped at 10 eps
     // along the ray and pushed to depth eps, so no traced origin is ever outside.
-    Vec3 n = normalize(entry_ng_outward);
+    Vec3 n = normalize(entry.ng_outward);
     float cos_in = -dot(dir_inside, n);
     float eps = length(offset_ray_origin(entry_p, n, dir_inside) - entry_p);
     float skipped = std::min(eps / cos_in, 10 * eps);
@@ -116,6 +113,8 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Ve
             sigma_t_guide = sigma_t[i];
         }
     const float nu0 = dwivedi_nu0(alpha_max);
+    Rgb albedo;  // single-scattering albedo per channel, for the channel probabilities
+    for (int i = 0; i < 3; ++i) albedo[i] = sigma_t[i] > 0 ? sigma_s[i] / sigma_t[i] : 0.0f;
     const float log_term = std::log1p(2 / (nu0 - 1));
     const Frame guide = Frame::from_normal(n);
     // Per flight after the first: the sampling strategies' weights in the MIS sum (each
@@ -123,14 +122,22 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Ve
     // backward guided extinction stretches 1 ∓ μ/ν0, and the stretch this flight's distance
     // was sampled with (1 for the classical strategy).
     float w_forward = 0, w_backward = 0, stretch_f = 1, stretch_b = 1, stretch = 1;
-    // The first flight's hit, when it is on the far side (a finger's back): backward guiding
-    // toward it, with a probability growing as the walk nears it (diffusion length ν0/σt).
-    float opposite = -1;
+    // The far side below the entry (a finger's back): backward guiding toward it, with a
+    // probability growing as the walk nears it (diffusion length ν0/σt).
+    const bool known = entry.prim < scene.mesh().triangle_count();
+    const float opposite = known ? scene.thickness(entry.prim, n) : 0.0f;
+    // +1 if the mesh is wound counter-clockwise seen from outside the medium, −1 if inside out,
+    // 0 if unknown (every hit is then an exit).
+    const float winding =
+        !known ? 0.0f : (dot(scene.winding_normal(entry.prim), n) >= 0 ? 1.0f : -1.0f);
     const float diffusion_length = nu0 / sigma_t_guide;
+    // A walk that leaves the mesh's bounds has found a hole: it would never come back.
+    const Vec3 slack(0.01f * length(scene.bounds_max() - scene.bounds_min()));
+    const Vec3 lo = scene.bounds_min() - slack, hi = scene.bounds_max() + slack;
 
     for (int bounces = 0;; ++bounces) {
         Rgb pdf;
-        if (!channel_pdf(throughput, sigma_s, sigma_t, &pdf)) {
+        if (!channel_pdf(throughput, albedo, &pdf)) {
             count(stats, &WalkStats::absorbed);
             return std::nullopt;
         }
@@ -140,22 +147,14 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Ve
         // Only the first flight has an untraced head of length `skipped` (see above).
         float head = bounces == 0 ? skipped : 0.0f;
 
-        // Later flights trace only as far as the sampled distance (plus a float-error margin):
-        // most end inside it, and a short ray is far cheaper than a closest hit over the
-        // whole mesh. The first flight traces the whole ray: its start, pushed under the entry
-        // point, can land outside a corner, and finding no surface at all catches that leak.
+        // Flights trace only as far as the sampled distance (plus a float-error margin): most
+        // end inside it, and a short ray is far cheaper than a closest hit over the whole mesh.
         float reach = t - head;
         float margin = 4 * eps;
         SurfaceHit hit;
         bool surface = false;
-        if (stats && (bounces == 0 || reach > 0)) ++stats->flights;
-        if (bounces == 0) {
-            if (!scene.intersect(Ray{x, w}, &hit)) {
-                count(stats, &WalkStats::leaked);
-                return std::nullopt;
-            }
-            surface = true;
-        } else if (reach > 0) {
+        if (stats && reach > 0) ++stats->flights;
+        if (reach > 0) {
             Ray ray{x, w};
             ray.tmax = reach + margin;
             surface = scene.intersect(ray, &hit);
@@ -169,6 +168,10 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Ve
             if (bounces > 0) {
                 q = tr * (1 - kGuidedFraction) + transmittance(sigma_t * stretch_f, s) * w_forward;
                 if (w_backward > 0) q += transmittance(sigma_t * stretch_b, s) * w_backward;
+            }
+            if (winding * dot(hit.ng, w) < 0) {
+                count(stats, &WalkStats::leaked);
+                return std::nullopt;
             }
             float p = dot(pdf, q);
             if (!(p > 0)) {
@@ -239,11 +242,14 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Ve
                 x = x + w * d;
             }
         }
+        if (!(x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x && x.y <= hi.y &&
+              x.z <= hi.z)) {
+            count(stats, &WalkStats::leaked);
+            return std::nullopt;
+        }
         // Next direction: one-sample MIS between the isotropic phase function and the Dwivedi
         // distribution about the entry's outward normal n (forward) or about −n (backward,
         // toward the opposite side); the guided strategies then also stretch the distance.
-        if (bounces == 0 && surface && dot(hit.p - entry_p, -n) > 0)
-            opposite = dot(hit.p - entry_p, -n);
         float backward = 0;
         if (opposite > 0) {
             float depth = std::min(std::max(dot(x - entry_p, -n), 0.0f), opposite);

@@ -36,18 +36,32 @@ struct WalkStats {
     uint64_t exited = 0;
     uint64_t absorbed = 0;     // ended by Russian roulette (throughput below 0.05) or none left
     uint64_t max_bounces = 0;  // gave up after max_bounces scattering events
-    uint64_t leaked = 0;    // a flight found no surface: the start was outside or the mesh is open
-    uint64_t rejected = 0;  // dir_inside did not point below the entry surface
-    uint64_t flights = 0;   // free flights traced (rays cast), over all walks
+    uint64_t leaked = 0;       // the walk left the mesh's bounds: the mesh is open
+    uint64_t rejected = 0;     // dir_inside did not point below the entry surface
+    uint64_t flights = 0;      // free flights traced (rays cast), over all walks
 };
 
-/// Walks from entry_p (on the surface) along dir_inside (into the medium: dot(dir, ng) < 0).
-/// sigma_s, sigma_t per metre per channel. Every surface hit from inside is an exit, whatever
-/// the triangle's winding. Returns nullopt when the walk is absorbed, runs out of bounces or
-/// leaks; all randomness comes from rng (two draws per flight, four or five per scattering
-/// event, one more when Russian roulette applies).
-std::optional<WalkResult> random_walk(const EmbreeScene& scene, Vec3 entry_p, Vec3 entry_ng_outward,
-                                      Vec3 dir_inside, Rgb sigma_s, Rgb sigma_t, Pcg32& rng,
-                                      int max_bounces = 256, WalkStats* stats = nullptr);
+/// Where light enters the medium.
+struct WalkEntry {
+    Vec3 p;           // on the surface
+    Vec3 ng_outward;  // geometric normal, pointing out of the medium
+    Vec3 dir_inside;  // into the medium: dot(dir_inside, ng_outward) < 0
+    /// The triangle hit, or kNoPrim. It gives the medium's depth below the entry
+    /// (EmbreeScene::thickness), which guides walks toward the far side of thin parts, and the
+    /// mesh's winding seen from the medium, which tells exits from re-entries after a leak.
+    uint32_t prim = kNoPrim;
+    static constexpr uint32_t kNoPrim = ~0u;
+};
+
+/// Walks from entry.p along entry.dir_inside. sigma_s, sigma_t per metre per channel. A surface
+/// reached from inside is an exit if it is wound as the entry triangle is, seen from the
+/// medium (a mesh wound inside out walks the same); reaching one from outside means the walk
+/// started outside (a convex edge under a grazing entry) or slipped through a hole, and ends
+/// it as a leak. Returns nullopt when the walk is absorbed, runs out of bounces or leaks; all
+/// randomness comes from rng (two draws per flight, four or five per scattering event, one
+/// more when Russian roulette applies).
+std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
+                                      Rgb sigma_t, Pcg32& rng, int max_bounces = 256,
+                                      WalkStats* stats = nullptr);
 
 }  // namespace blanch

@@ -8,12 +8,14 @@
 #include "core/atomic_file.h"
 #include "renders/ray_benchmark.h"
 #include "renders/render_image.h"
+#include "renders/walk_benchmark.h"
 
 namespace blanch::cli {
 
 int cmd_bench(const Args& args) {
     JobOverrides o;
     int raw_rays_m = 8;
+    int walks_k = 200;
     std::string json_out;
     ArgParser p(
         "bench", "[JOB] [--spp N] [--res WxH] [--threads N] [--raw-mrays M] [--json OUT]",
@@ -23,9 +25,14 @@ int cmd_bench(const Args& args) {
     o.add_to(p);
     p.option("--raw-mrays", "M", "millions of raw incoherent rays to trace (default 8)",
              &raw_rays_m);
+    p.option("--walks", "K",
+             "thousands of random walks to time when the job has subsurface materials (--mode "
+             "subsurface; default 200, 0 to skip)",
+             &walks_k);
     p.option("--json", "OUT", "also write the figures as JSON", &json_out);
     if (!p.parse(args)) return 0;
     if (raw_rays_m < 1) throw UsageError("--raw-mrays must be >= 1");
+    if (walks_k < 0) throw UsageError("--walks must be >= 0");
     Job job = load_job_with_overrides(o);
     RenderedJob rendered = render_and_write(job, o);
     const Scene& scene = rendered.scene;
@@ -52,15 +59,31 @@ int cmd_bench(const Args& args) {
                   render_cpu_rate / raw.single_mrays_cpu_s, render_rate / raw.packet16_mrays_s,
                   render_cpu_rate / raw.packet16_mrays_cpu_s);
     std::cout << buf;
+    WalkRates walks = measure_walks(scene, uint64_t(walks_k) * 1000ull, r.stats.threads);
+    if (walks.walks > 0) {
+        std::snprintf(buf, sizeof buf,
+                      "random walks:        %8.2f s for %llu walks, %.2f flights per walk, %.1f%% "
+                      "exit, %.4f%% leak\n"
+                      "walk flights:                %8.2f  %8.2f   (flight / raw single ray per "
+                      "CPU-s: %.2f)\n",
+                      walks.seconds, (unsigned long long)walks.walks, walks.flights_per_walk(),
+                      100.0 * double(walks.exited) / double(walks.walks),
+                      100.0 * double(walks.leaked) / double(walks.walks), double(walks.flights) / walks.seconds * 1e-6, walks.mflights_cpu_s(),
+                      walks.mflights_cpu_s() / raw.single_mrays_cpu_s);
+        std::cout << buf;
+    }
     if (!json_out.empty()) {
         std::snprintf(buf, sizeof buf,
                       "{\"triangles\": %zu, \"threads\": %d, \"spp\": %d, \"render_s\": %.4f, "
                       "\"render_mrays_s\": %.3f, \"raw_single_mrays_s\": %.3f, "
                       "\"raw_packet16_mrays_s\": %.3f, "
-                      "\"ratio_single\": %.4f, \"ratio_single_cpu\": %.4f}\n",
+                      "\"ratio_single\": %.4f, \"ratio_single_cpu\": %.4f, \"walks\": %llu, "
+                      "\"flights_per_walk\": %.3f, \"walk_mflights_cpu_s\": %.3f}\n",
                       scene.geometry->mesh().triangle_count(), r.stats.threads, job.render.spp,
                       r.stats.seconds, render_rate, raw.single_mrays_s, raw.packet16_mrays_s,
-                      render_rate / raw.single_mrays_s, render_cpu_rate / raw.single_mrays_cpu_s);
+                      render_rate / raw.single_mrays_s, render_cpu_rate / raw.single_mrays_cpu_s,
+                      (unsigned long long)walks.walks, walks.flights_per_walk(),
+                      walks.mflights_cpu_s());
         write_text_file(json_out, buf);
     }
     return 0;

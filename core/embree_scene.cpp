@@ -3,6 +3,8 @@
 #include "core/embree_scene.h"
 
 #include <pmmintrin.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <xmmintrin.h>
 
 #include <stdexcept>
@@ -48,6 +50,7 @@ EmbreeScene::EmbreeScene(TriangleMesh mesh) : mesh_(std::move(mesh)) {
     rtcCommitScene(scene_);
     if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
         throw std::runtime_error("Embree: scene build failed");
+    compute_thickness();
 }
 
 EmbreeScene::~EmbreeScene() {
@@ -82,6 +85,35 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
 
     fill_hit(rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, hit);
     return true;
+}
+
+void EmbreeScene::compute_thickness() {
+    const size_t n = mesh_.triangle_count();
+    thickness_.assign(n, {0.0f, 0.0f});
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+            set_thread_flags();
+            for (size_t t = r.begin(); t != r.end(); ++t) {
+                const uint32_t* v = &mesh_.indices[3 * t];
+                Vec3 centroid =
+                    (mesh_.positions[v[0]] + mesh_.positions[v[1]] + mesh_.positions[v[2]]) / 3.0f;
+                Vec3 ng = winding_normal(uint32_t(t));
+                for (int side = 0; side < 2; ++side) {
+                    Vec3 d = side == 0 ? -ng : ng;
+                    SurfaceHit hit;
+                    if (intersect(Ray{offset_ray_origin(centroid, d, d), d}, &hit))
+                        thickness_[t][side] = hit.t;
+                }
+            }
+        });
+}
+
+Vec3 EmbreeScene::winding_normal(uint32_t prim) const {
+    const uint32_t* v = &mesh_.indices[3 * size_t(prim)];
+    Vec3 p0 = mesh_.positions[v[0]];
+    Vec3 ng = cross(mesh_.positions[v[1]] - p0, mesh_.positions[v[2]] - p0);
+    float len = length(ng);
+    return len > 0 ? ng / len : Vec3(0, 0, 1);
 }
 
 void EmbreeScene::fill_hit(uint32_t prim, float u, float v, float t, SurfaceHit* hit) const {

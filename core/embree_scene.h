@@ -4,6 +4,9 @@
 #pragma once
 #include <embree3/rtcore.h>
 
+#include <array>
+#include <vector>
+
 #include "core/mesh.h"
 #include "core/ray.h"
 #include "core/surface_hit.h"
@@ -26,6 +29,16 @@ class EmbreeScene {
     void intersect16(const Ray* rays, int count, SurfaceHit* hits, bool* found) const;
 
     const TriangleMesh& mesh() const { return mesh_; }
+    /// Distance from triangle `prim`'s centroid to the next surface along −outward (the side
+    /// of the triangle away from `outward`): the local thickness of a closed mesh, whichever
+    /// way it is wound; 0 where that ray finds nothing. Two rays per triangle at construction;
+    /// the random walk's guide toward the far side of thin parts.
+    float thickness(uint32_t prim, Vec3 outward) const {
+        if (prim >= thickness_.size()) return 0;
+        return dot(winding_normal(prim), outward) >= 0 ? thickness_[prim][0] : thickness_[prim][1];
+    }
+    /// Unit normal of triangle `prim` from its winding (counter-clockwise: toward the viewer).
+    Vec3 winding_normal(uint32_t prim) const;
     Vec3 bounds_min() const { return lo_; }
     Vec3 bounds_max() const { return hi_; }
     RTCScene handle() const { return scene_; }
@@ -35,7 +48,9 @@ class EmbreeScene {
 
   private:
     void fill_hit(uint32_t prim, float u, float v, float t, SurfaceHit* hit) const;
+    void compute_thickness();
     TriangleMesh mesh_;
+    std::vector<std::array<float, 2>> thickness_;  // behind the winding normal, in front of it
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     Vec3 lo_, hi_;

@@ -124,8 +124,8 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             const auto* entry = std::get_if<SubsurfaceEntryBxDF>(&bxdf);
             if (!entry) break;
             Pcg32 rng(sampler.get_seed());
-            auto exit = random_walk(*scene_.geometry, hit.p, hit.ng, wi_world, entry->sigma_s,
-                                    entry->sigma_t, rng);
+            WalkEntry we{hit.p, hit.ng, wi_world, hit.prim};
+            auto exit = random_walk(*scene_.geometry, we, entry->sigma_s, entry->sigma_t, rng);
             if (!exit) break;
             out.rays += uint32_t(exit->bounces) + 1;
             beta *= bs->weight * exit->weight;

@@ -58,6 +58,15 @@ Vec3 cosine_inward(Vec3 n, Pcg32& rng, float mu_lo = 0.0f, float mu_hi = 1.0f) {
     return Frame::from_normal(-n).to_world(Vec3(st * std::cos(phi), st * std::sin(phi), mu));
 }
 
+// The walk's entry at p on a face with outward normal n, on the triangle under p (what the
+// integrator passes: the hit's triangle).
+WalkEntry entry_at(const EmbreeScene& scene, Vec3 p, Vec3 n, Vec3 dir) {
+    SurfaceHit hit;
+    uint32_t prim = WalkEntry::kNoPrim;
+    if (scene.intersect(Ray{p + n * 1e-4f, -n}, &hit)) prim = hit.prim;
+    return WalkEntry{p, n, dir, prim};
+}
+
 // Exact albedos of an index-matched isotropic half-space with single-scattering albedo a:
 // collimated at normal incidence, R(1) = 1 − H(1) √(1−a); diffuse, 1 − 2 √(1−a) ∫ H(μ) μ dμ.
 // H from the fast-converging form 1/H(μ) = √(1−a) + (a/2) ∫ μ' H(μ') / (μ + μ') dμ'.
@@ -107,7 +116,7 @@ HalfSpaceAlbedo half_space_albedo(double a) {
 }
 
 struct Tally {
-    Rgb reflected{0.0f}, reflected2{0.0f}, transmitted{0.0f};
+    Rgb reflected{0.0f}, reflected2{0.0f}, transmitted{0.0f}, transmitted2{0.0f};
     WalkStats stats;
     int n = 0;
     Rgb mean_reflected() const { return reflected / float(n); }
@@ -119,26 +128,35 @@ struct Tally {
                 std::sqrt(std::max(0.0f, reflected2.z / n - m.z * m.z) / n)};
     }
     Rgb mean_transmitted() const { return transmitted / float(n); }
+    Rgb transmitted_sd() const {
+        Rgb m = mean_transmitted();
+        return {std::sqrt(std::max(0.0f, transmitted2.x / n - m.x * m.x) / n),
+                std::sqrt(std::max(0.0f, transmitted2.y / n - m.y * m.y) / n),
+                std::sqrt(std::max(0.0f, transmitted2.z / n - m.z * m.z) / n)};
+    }
 };
 
 // n walks entering at `entry` on the face with outward normal `n_face`; `dir` draws the
 // inward direction. Each walk gets its own generator, as the integrator seeds one per sample.
 template <typename DirFn>
 Tally run_walks(const EmbreeScene& scene, Vec3 entry, Vec3 n_face, const SubsurfaceCoefficients& c,
-                int n, uint64_t seed, DirFn dir, int max_bounces = 256) {
+                int n, uint64_t seed, DirFn dir, int max_bounces = 256, bool know_prim = true) {
     Tally tally;
     tally.n = n;
     for (int i = 0; i < n; ++i) {
         Pcg32 rng(hash_ints(seed, i));
         Vec3 d = dir(rng);
-        auto r = random_walk(scene, entry, n_face, d, c.sigma_s, c.sigma_t, rng, max_bounces,
-                             &tally.stats);
+        WalkEntry e = entry_at(scene, entry, n_face, d);
+        if (!know_prim) e.prim = WalkEntry::kNoPrim;
+        auto r = random_walk(scene, e, c.sigma_s, c.sigma_t, rng, max_bounces, &tally.stats);
         if (!r) continue;
         if (dot(r->ng, n_face) > 0.5f) {
             tally.reflected += r->weight;
             tally.reflected2 += r->weight * r->weight;
-        } else if (dot(r->ng, n_face) < -0.5f)
+        } else if (dot(r->ng, n_face) < -0.5f) {
             tally.transmitted += r->weight;
+            tally.transmitted2 += r->weight * r->weight;
+        }
     }
     return tally;
 }
@@ -237,8 +255,8 @@ TEST(RandomWalk, ZeroAbsorptionConservesEnergy) {
     for (int i = 0; i < n; ++i) {
         Pcg32 rng(hash_ints(7, i));
         Vec3 d = cosine_inward(kUp, rng);
-        auto r =
-            random_walk(cube, Vec3(0, 0, 2e-3f), kUp, d, c.sigma_s, c.sigma_t, rng, 10000, &stats);
+        auto r = random_walk(cube, entry_at(cube, Vec3(0, 0, 2e-3f), kUp, d), c.sigma_s, c.sigma_t,
+                             rng, 10000, &stats);
         if (!r) continue;
         sum += r->weight;
         sum2 += r->weight * r->weight;
@@ -345,6 +363,51 @@ TEST(RandomWalk, ThinSlabTransmits) {
     }
 }
 
+// The thickness EmbreeScene gives each triangle: the box's height below the top and bottom
+// faces, its widths behind the sides; the same for a box wound inside out (the side away from
+// the outward normal, whatever the winding), and nothing in front of any face.
+TEST(EmbreeScene, ThicknessIsTheDepthBelowEachTriangle) {
+    const Vec3 lo(-3e-3f, -2e-3f, -0.5e-3f), hi(3e-3f, 2e-3f, 0.5e-3f);
+    EmbreeScene box(make_box(lo, hi)), flipped(make_box(lo, hi, true));
+    const TriangleMesh& m = box.mesh();
+    ASSERT_EQ(m.triangle_count(), 12u);
+    for (uint32_t t = 0; t < 12; ++t) {
+        Vec3 out = m.normals[m.indices[3 * t]];  // outward face normal
+        int axis = std::abs(out.x) > 0.5f ? 0 : (std::abs(out.y) > 0.5f ? 1 : 2);
+        EXPECT_NEAR(box.thickness(t, out), hi[axis] - lo[axis], 1e-5f) << "triangle " << t;
+        EXPECT_NEAR(flipped.thickness(t, out), hi[axis] - lo[axis], 1e-5f) << "triangle " << t;
+        EXPECT_EQ(box.thickness(t, -out), 0.0f) << "triangle " << t;
+        EXPECT_GT(dot(box.winding_normal(t), out), 0.99f);
+        EXPECT_LT(dot(flipped.winding_normal(t), out), -0.99f);
+    }
+    EXPECT_EQ(box.thickness(12, Vec3(0, 0, 1)), 0.0f);  // no such triangle
+}
+
+// Guiding toward the far side of a thin slab (the entry triangle's thickness) sends more walks
+// through it, so the transmitted light has less noise, and changes nothing in expectation:
+// reflectance and transmittance agree with walks that know nothing of the entry.
+TEST(RandomWalk, ThicknessGuidesWalksWithoutBias) {
+    SubsurfaceCoefficients c = coefficients_from_albedo(Rgb(0.8f), kSkinMfpMm);
+    const float h = 2e-3f;
+    EmbreeScene slab(make_box(Vec3(-0.1f, -0.1f, -h / 2), Vec3(0.1f, 0.1f, h / 2)));
+    auto dir = [](Pcg32& rng) { return cosine_inward(kUp, rng); };
+    Tally guided = run_walks(slab, Vec3(0, 0, h / 2), kUp, c, 60000, 31, dir, 256, true);
+    Tally blind = run_walks(slab, Vec3(0, 0, h / 2), kUp, c, 60000, 32, dir, 256, false);
+    Rgb tg = guided.mean_transmitted(), tb = blind.mean_transmitted();
+    Rgb sg = guided.transmitted_sd(), sb = blind.transmitted_sd();
+    std::printf("  transmitted red %.4f ± %.4f guided, %.4f ± %.4f blind\n", tg.x, sg.x, tb.x,
+                sb.x);
+    EXPECT_LT(sg.x, 0.9f * sb.x);
+    Rgb rg = guided.mean_reflected(), rb = blind.mean_reflected();
+    Rgb rsg = guided.reflected_sd(), rsb = blind.reflected_sd();
+    for (int i = 0; i < 3; ++i) {
+        float st = std::sqrt(sg[i] * sg[i] + sb[i] * sb[i]);
+        float sr = std::sqrt(rsg[i] * rsg[i] + rsb[i] * rsb[i]);
+        EXPECT_NEAR(tg[i], tb[i], 4 * st + 1e-5f) << "transmitted, channel " << i;
+        EXPECT_NEAR(rg[i], rb[i], 4 * sr + 1e-5f) << "reflected, channel " << i;
+    }
+}
+
 // Every exit lies on a face of the box, its normal points out of the box along the exit
 // direction, and every weight is finite and non-negative: many seeds, entry points near edges
 // and corners, thin and thick boxes, grazing and normal entry.
@@ -368,7 +431,8 @@ TEST(RandomWalk, ExitsLieOnSurfaceWithFiniteWeights) {
                 Vec3 entry(k.lo.x + fx * (k.hi.x - k.lo.x), k.lo.y + fy * (k.hi.y - k.lo.y),
                            k.hi.z);
                 Vec3 d = i % 7 == 0 ? normalize(Vec3(1, 0.3f, -1e-3f)) : cosine_inward(kUp, rng);
-                auto r = random_walk(scene, entry, kUp, d, c.sigma_s, c.sigma_t, rng);
+                auto r =
+                    random_walk(scene, entry_at(scene, entry, kUp, d), c.sigma_s, c.sigma_t, rng);
                 if (!r) continue;
                 ++exits;
                 ASSERT_TRUE(is_finite(r->weight));
@@ -405,8 +469,8 @@ TEST(RandomWalk, FlippedWindingExitsTheSame) {
         Pcg32 r1(hash_ints(21, i)), r2(hash_ints(21, i));
         Vec3 d1 = cosine_inward(kUp, r1), d2 = cosine_inward(kUp, r2);
         Vec3 entry(0, 0, hi.z);
-        auto a = random_walk(good, entry, kUp, d1, c.sigma_s, c.sigma_t, r1);
-        auto b = random_walk(flipped, entry, kUp, d2, c.sigma_s, c.sigma_t, r2);
+        auto a = random_walk(good, entry_at(good, entry, kUp, d1), c.sigma_s, c.sigma_t, r1);
+        auto b = random_walk(flipped, entry_at(flipped, entry, kUp, d2), c.sigma_s, c.sigma_t, r2);
         ASSERT_EQ(a.has_value(), b.has_value());
         if (!a) continue;
         ++compared;
@@ -439,7 +503,8 @@ TEST(RandomWalk, SlabReflectanceIsReciprocal) {
         for (int i = 0; i < n_walks; ++i) {
             Pcg32 rng(hash_ints(seed, i));
             Vec3 d = cosine_inward(n, rng, in_lo, in_hi);
-            auto r = random_walk(thick_slab(), entry, n, d, c.sigma_s, c.sigma_t, rng);
+            auto r = random_walk(thick_slab(), entry_at(thick_slab(), entry, n, d), c.sigma_s,
+                                 c.sigma_t, rng);
             if (!r || dot(r->ng, n) < 0.5f) continue;
             float mu = dot(r->w_exit, n);
             if (mu >= out_lo && mu < out_hi) sum += r->weight;
@@ -464,8 +529,10 @@ TEST(RandomWalk, DeterministicAndBounceCapCounted) {
     for (int i = 0; i < 200; ++i) {
         Pcg32 r1(hash_ints(5, i)), r2(hash_ints(5, i));
         Vec3 d = normalize(Vec3(0.2f, 0.1f, -1));
-        auto a = random_walk(thick_slab(), kTop, kUp, d, c.sigma_s, c.sigma_t, r1);
-        auto b = random_walk(thick_slab(), kTop, kUp, d, c.sigma_s, c.sigma_t, r2);
+        auto a = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d), c.sigma_s,
+                             c.sigma_t, r1);
+        auto b = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d), c.sigma_s,
+                             c.sigma_t, r2);
         ASSERT_EQ(a.has_value(), b.has_value());
         if (a) {
             EXPECT_EQ(a->p, b->p);
@@ -476,7 +543,8 @@ TEST(RandomWalk, DeterministicAndBounceCapCounted) {
     const int n = 2000, cap = 3;
     for (int i = 0; i < n; ++i) {
         Pcg32 rng(hash_ints(6, i));
-        auto r = random_walk(thick_slab(), kTop, kUp, -kUp, c.sigma_s, c.sigma_t, rng, cap, &stats);
+        auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, -kUp), c.sigma_s,
+                             c.sigma_t, rng, cap, &stats);
         if (r) {
             EXPECT_LE(r->bounces, cap);
         }
@@ -485,6 +553,7 @@ TEST(RandomWalk, DeterministicAndBounceCapCounted) {
     EXPECT_EQ(stats.exited + stats.max_bounces + stats.absorbed + stats.leaked, uint64_t(n));
     // A direction that does not enter is refused, not walked.
     Pcg32 rng(1);
-    EXPECT_FALSE(random_walk(thick_slab(), kTop, kUp, kUp, c.sigma_s, c.sigma_t, rng, 256, &stats));
+    EXPECT_FALSE(random_walk(thick_slab(), WalkEntry{kTop, kUp, kUp}, c.sigma_s, c.sigma_t, rng,
+                             256, &stats));
     EXPECT_EQ(stats.rejected, 1u);
 }
