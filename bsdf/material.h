@@ -30,9 +30,14 @@ class Material {
     /// True if bxdf() may return a SubsurfaceEntryBxDF, whose samples below the surface
     /// enter the medium it carries.
     virtual bool has_subsurface() const { return false; }
-    /// The BxDF through which light leaves the medium at an exit point (local frame of the
-    /// outward normal). Only called on materials with has_subsurface().
-    virtual BxDF subsurface_exit(const SurfaceHit& hit) const { return bxdf(hit); }
+    /// The BxDF through which light that entered the medium through `entry` leaves it at an
+    /// exit point (local frame of the outward normal). Only called on materials with
+    /// has_subsurface(). The walk simulated the entry's medium, so the exit's internal
+    /// reflections belong to it too; the default evaluates the exit point instead.
+    virtual BxDF subsurface_exit(const SurfaceHit& hit, const SubsurfaceEntryBxDF& entry) const {
+        (void)entry;
+        return bxdf(hit);
+    }
 };
 
 }  // namespace blanch

@@ -35,6 +35,30 @@ Rgb transmittance(Rgb sigma_t, float t) {
     return {std::exp(-sigma_t.x * t), std::exp(-sigma_t.y * t), std::exp(-sigma_t.z * t)};
 }
 
+// The transmittances of the three strategies over distance t: classical e^{−σt t} and the
+// guided stretches e^{−σt (1 ∓ m) t}, m = μ/ν0. Written as e^{−σt t} · g^{±1} with
+// g = e^{σt t m}, the stretched pair costs one exp per channel instead of two; where σt t is
+// so large that e^{−σt t} or g could leave float range, each is taken directly.
+struct Transmittances {
+    Rgb classical, forward, backward;
+};
+Transmittances transmittances(Rgb sigma_t, float t, float m, bool with_backward) {
+    Transmittances out;
+    for (int c = 0; c < 3; ++c) {
+        float x = sigma_t[c] * t, e = std::exp(-x);
+        out.classical[c] = e;
+        if (x < 60) {
+            float g = std::exp(x * m);
+            out.forward[c] = e * g;
+            out.backward[c] = with_backward ? e / g : 0.0f;
+        } else {
+            out.forward[c] = std::exp(-x * (1 - m));
+            out.backward[c] = with_backward ? std::exp(-x * (1 + m)) : 0.0f;
+        }
+    }
+    return out;
+}
+
 // Channel probabilities ∝ throughput · single-scattering albedo (Cycles' choice: channels
 // that will still carry energy after the next scatter get the samples). Falls back to
 // throughput alone when every channel's albedo is zero, and returns false if nothing is left.
@@ -73,7 +97,10 @@ float dwivedi_nu0(float a) {
 //   p(μ) = 1 / ((ν0 − μ) L),  L = ln((ν0 + 1)/(ν0 − 1)),
 // sampled by inverting its CDF (written with expm1 so ν0 ≫ 1 keeps its precision).
 float sample_dwivedi_cosine(float nu0, float log_term, float u) {
-    float mu = -(nu0 + 1) * std::expm1(-u * log_term) - 1;
+    // μ = ν0 − (ν0 + 1) e^{−u L}; for ν0 ≫ 1 (L → 0) the difference cancels, and expm1 keeps
+    // it; otherwise exp is exact enough and much cheaper.
+    float mu = log_term > 0.05f ? nu0 - (nu0 + 1) * std::exp(-u * log_term)
+                                : -(nu0 + 1) * std::expm1(-u * log_term) - 1;
     return std::min(1.0f, std::max(-1.0f, mu));
 }
 
@@ -122,6 +149,7 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
     // backward guided extinction stretches 1 ∓ μ/ν0, and the stretch this flight's distance
     // was sampled with (1 for the classical strategy).
     float w_forward = 0, w_backward = 0, stretch_f = 1, stretch_b = 1, stretch = 1;
+    float mu_over_nu0 = 0;
     // The far side below the entry (a finger's back): backward guiding toward it, with a
     // probability growing as the walk nears it (diffusion length ν0/σt).
     const bool known = entry.prim < scene.mesh().triangle_count();
@@ -163,11 +191,13 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
         if (surface && t >= head + hit.t) {
             // The flight reaches the surface: probability Tr_c(s) for channel c.
             float s = head + hit.t;
-            Rgb tr = transmittance(sigma_t, s);
-            Rgb q = tr;
+            Rgb tr, q;
             if (bounces > 0) {
-                q = tr * (1 - kGuidedFraction) + transmittance(sigma_t * stretch_f, s) * w_forward;
-                if (w_backward > 0) q += transmittance(sigma_t * stretch_b, s) * w_backward;
+                Transmittances ts = transmittances(sigma_t, s, mu_over_nu0, w_backward > 0);
+                tr = ts.classical;
+                q = tr * (1 - kGuidedFraction) + ts.forward * w_forward + ts.backward * w_backward;
+            } else {
+                tr = q = transmittance(sigma_t, s);
             }
             if (winding * dot(hit.ng, w) < 0) {
                 count(stats, &WalkStats::leaked);
@@ -198,13 +228,15 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
         }
 
         // Scatter at t: density Σ p_c σt_c Tr_c(t), contribution σs Tr(t).
-        Rgb tr = transmittance(sigma_t, t);
-        Rgb q = sigma_t * tr;
+        Rgb tr, q;
         if (bounces > 0) {
-            q = q * (1 - kGuidedFraction) +
-                sigma_t * transmittance(sigma_t * stretch_f, t) * (w_forward * stretch_f);
-            if (w_backward > 0)
-                q += sigma_t * transmittance(sigma_t * stretch_b, t) * (w_backward * stretch_b);
+            Transmittances ts = transmittances(sigma_t, t, mu_over_nu0, w_backward > 0);
+            tr = ts.classical;
+            q = sigma_t * (tr * (1 - kGuidedFraction) + ts.forward * (w_forward * stretch_f) +
+                           ts.backward * (w_backward * stretch_b));
+        } else {
+            tr = transmittance(sigma_t, t);
+            q = sigma_t * tr;
         }
         float p = dot(pdf, q);
         if (!(p > 0)) {
@@ -271,8 +303,9 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
         // p_dwivedi(ω) / p_iso(ω) = (1/(2π (ν0 ∓ μ) L)) / (1/(4π)).
         w_forward = kGuidedFraction * (1 - backward) * 2 / ((nu0 - mu) * log_term);
         w_backward = kGuidedFraction * backward * 2 / ((nu0 + mu) * log_term);
-        stretch_f = 1 - mu / nu0;
-        stretch_b = 1 + mu / nu0;
+        mu_over_nu0 = mu / nu0;
+        stretch_f = 1 - mu_over_nu0;
+        stretch_b = 1 + mu_over_nu0;
         stretch = !guided ? 1.0f : (to_back ? stretch_b : stretch_f);
     }
 }

@@ -67,8 +67,10 @@ MaterialAovs SkinMaterial::aovs(const SurfaceHit& hit) const {
     return out;
 }
 
-BxDF SkinMaterial::subsurface_exit(const SurfaceHit& hit) const {
-    return SubsurfaceExitBxDF{albedo(hit.uv), p_.ior};
+// The exit lobe's albedo is the entry's: the walk's medium (σs, σt) came from it, and the
+// exit's internal reflections happen in that same medium. It also spares a texture lookup.
+BxDF SkinMaterial::subsurface_exit(const SurfaceHit&, const SubsurfaceEntryBxDF& entry) const {
+    return SubsurfaceExitBxDF{entry.albedo, p_.ior};
 }
 
 }  // namespace blanch

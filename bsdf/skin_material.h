@@ -63,7 +63,7 @@ class SkinMaterial final : public Material {
     BxDF bxdf(const SurfaceHit& hit) const override;
     MaterialAovs aovs(const SurfaceHit& hit) const override;
     bool has_subsurface() const override { return p_.mode == SkinMode::Subsurface; }
-    BxDF subsurface_exit(const SurfaceHit& hit) const override;
+    BxDF subsurface_exit(const SurfaceHit& hit, const SubsurfaceEntryBxDF& entry) const override;
 
   private:
     std::shared_ptr<const SkinTextures> tex_;

@@ -25,7 +25,7 @@
 namespace blanch {
 
 struct SubsurfaceEntryBxDF {
-    Rgb albedo{0.8f};  // the skin's diffuse albedo here (for the albedo AOV only)
+    Rgb albedo{0.8f};  // the skin's diffuse albedo here (albedo AOV, and the exit lobe's ρ)
     float roughness = 0.45f;
     float eta = 1.4f;
     Rgb sigma_s{0.0f}, sigma_t{1.0f};  // the medium light enters here, per metre

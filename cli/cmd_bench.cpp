@@ -68,7 +68,8 @@ int cmd_bench(const Args& args) {
                       "CPU-s: %.2f)\n",
                       walks.seconds, (unsigned long long)walks.walks, walks.flights_per_walk(),
                       100.0 * double(walks.exited) / double(walks.walks),
-                      100.0 * double(walks.leaked) / double(walks.walks), double(walks.flights) / walks.seconds * 1e-6, walks.mflights_cpu_s(),
+                      100.0 * double(walks.leaked) / double(walks.walks),
+                      double(walks.flights) / walks.seconds * 1e-6, walks.mflights_cpu_s(),
                       walks.mflights_cpu_s() / raw.single_mrays_cpu_s);
         std::cout << buf;
     }

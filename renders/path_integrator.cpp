@@ -138,8 +138,8 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             xh.prim = exit->prim;
             xh.material = exit->material;
             const Material& exit_material = *scene_.materials[size_t(xh.material)];
-            BxDF xb = exit_material.has_subsurface() ? exit_material.subsurface_exit(xh)
-                                                     : material.subsurface_exit(xh);
+            BxDF xb = exit_material.has_subsurface() ? exit_material.subsurface_exit(xh, *entry)
+                                                     : material.subsurface_exit(xh, *entry);
             Frame xf = Frame::from_normal(xh.ns);
             Vec3 xwo(0, 0, 1);
             float x_pick = sampler.get_1d();
