@@ -50,7 +50,7 @@ EmbreeScene::EmbreeScene(TriangleMesh mesh) : mesh_(std::move(mesh)) {
     rtcCommitScene(scene_);
     if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
         throw std::runtime_error("Embree: scene build failed");
-    compute_thickness();
+    compute_faces();
 }
 
 EmbreeScene::~EmbreeScene() {
@@ -87,9 +87,16 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
     return true;
 }
 
-void EmbreeScene::compute_thickness() {
+void EmbreeScene::compute_faces() {
     const size_t n = mesh_.triangle_count();
-    thickness_.assign(n, {0.0f, 0.0f});
+    faces_.assign(n, Face{});
+    for (size_t t = 0; t < n; ++t) {
+        const uint32_t* v = &mesh_.indices[3 * t];
+        Vec3 p0 = mesh_.positions[v[0]];
+        Vec3 ng = cross(mesh_.positions[v[1]] - p0, mesh_.positions[v[2]] - p0);
+        float len = length(ng);
+        faces_[t].normal = len > 0 ? ng / len : Vec3(0, 0, 1);
+    }
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
             set_thread_flags();
@@ -97,23 +104,14 @@ void EmbreeScene::compute_thickness() {
                 const uint32_t* v = &mesh_.indices[3 * t];
                 Vec3 centroid =
                     (mesh_.positions[v[0]] + mesh_.positions[v[1]] + mesh_.positions[v[2]]) / 3.0f;
-                Vec3 ng = winding_normal(uint32_t(t));
                 for (int side = 0; side < 2; ++side) {
-                    Vec3 d = side == 0 ? -ng : ng;
+                    Vec3 d = side == 0 ? -faces_[t].normal : faces_[t].normal;
                     SurfaceHit hit;
-                    if (intersect(Ray{offset_ray_origin(centroid, d, d), d}, &hit))
-                        thickness_[t][side] = hit.t;
+                    if (!intersect(Ray{offset_ray_origin(centroid, d, d), d}, &hit)) continue;
+                    (side == 0 ? faces_[t].depth_behind : faces_[t].depth_in_front) = hit.t;
                 }
             }
         });
-}
-
-Vec3 EmbreeScene::winding_normal(uint32_t prim) const {
-    const uint32_t* v = &mesh_.indices[3 * size_t(prim)];
-    Vec3 p0 = mesh_.positions[v[0]];
-    Vec3 ng = cross(mesh_.positions[v[1]] - p0, mesh_.positions[v[2]] - p0);
-    float len = length(ng);
-    return len > 0 ? ng / len : Vec3(0, 0, 1);
 }
 
 void EmbreeScene::fill_hit(uint32_t prim, float u, float v, float t, SurfaceHit* hit) const {

@@ -4,7 +4,6 @@
 #pragma once
 #include <embree3/rtcore.h>
 
-#include <array>
 #include <vector>
 
 #include "core/mesh.h"
@@ -34,11 +33,12 @@ class EmbreeScene {
     /// way it is wound; 0 where that ray finds nothing. Two rays per triangle at construction;
     /// the random walk's guide toward the far side of thin parts.
     float thickness(uint32_t prim, Vec3 outward) const {
-        if (prim >= thickness_.size()) return 0;
-        return dot(winding_normal(prim), outward) >= 0 ? thickness_[prim][0] : thickness_[prim][1];
+        if (prim >= faces_.size()) return 0;
+        const Face& f = faces_[prim];
+        return dot(f.normal, outward) >= 0 ? f.depth_behind : f.depth_in_front;
     }
     /// Unit normal of triangle `prim` from its winding (counter-clockwise: toward the viewer).
-    Vec3 winding_normal(uint32_t prim) const;
+    Vec3 winding_normal(uint32_t prim) const { return faces_[prim].normal; }
     Vec3 bounds_min() const { return lo_; }
     Vec3 bounds_max() const { return hi_; }
     RTCScene handle() const { return scene_; }
@@ -48,9 +48,15 @@ class EmbreeScene {
 
   private:
     void fill_hit(uint32_t prim, float u, float v, float t, SurfaceHit* hit) const;
-    void compute_thickness();
+    void compute_faces();
     TriangleMesh mesh_;
-    std::vector<std::array<float, 2>> thickness_;  // behind the winding normal, in front of it
+    // Per triangle, one cache line for the walk's entry: winding normal and the depths of
+    // the mesh behind it and in front of it.
+    struct Face {
+        Vec3 normal;
+        float depth_behind = 0, depth_in_front = 0;
+    };
+    std::vector<Face> faces_;
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     Vec3 lo_, hi_;
