@@ -92,6 +92,9 @@ void write_png(const std::string& path, const Image& img, bool srgb_encode) {
             bytes[p * nc + c] = (unsigned char)std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f);
         }
     OIIO::ImageSpec spec(img.width, img.height, nc, OIIO::TypeDesc::UINT8);
+    // zlib level 2 (Blender's default PNG compression is about the same): previews and report
+    // pictures ~15 % larger than at libpng's default 6, written 3-4x faster.
+    spec.attribute("png:compressionLevel", 2);
     write_atomically(path, [&](const std::string& tmp) {
         write_with_oiio(path, tmp, spec, bytes.data(), OIIO::TypeDesc::UINT8);
     });

@@ -112,7 +112,11 @@ PreparedSet prepare_examples(const ExampleSet& set, const FitOptions& options) {
             parallel_each(n - 1, [&](int k) {
                 int i = k + 1;
                 Image mov = registration_channels(original[i], sigma);
-                RegistrationResult r = register_affine(tmpl, mov, ps.registration[i].warp);
+                // Pass 2 refines pass 1's warp (within a fraction of a pixel when pass 1
+                // converged) at the two finest levels only.
+                const bool refine = pass == 1 && ps.registration[i].converged;
+                RegistrationResult r =
+                    register_affine(tmpl, mov, ps.registration[i].warp, refine ? 1 : 1 << 20);
                 if (pass == 1) {
                     r.rms_before = ps.registration[i].rms_before;  // vs the identity
                     r.iterations += ps.registration[i].iterations;

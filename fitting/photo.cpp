@@ -5,10 +5,6 @@
 #include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -288,65 +284,48 @@ static int box_factor(int iw, int ih, int w, int h) {
 
 namespace {
 
-// OIIO 2.4's ImageBufAlgo::resize, downsizing with its default filter (lanczos3, as wide as
-// one output pixel times its 6-pixel support), computed with the same float operations in
-// the same order — tap weights from OIIO's own Filter2D, normalised the same way, clamped
-// edges, zero-weight taps skipped — but on the raw buffer instead of one ImageBuf iterator
-// step per tap, which made it ~4x slower than the arithmetic. Results are bit-identical to
-// resize_image (checked on 1- and 3-channel images against OIIO 2.4.7); other OIIO versions
-// and upsizing go through resize_image itself.
-// pel += Σ_j Σ_i wy[j]·wx[i]·src, in OIIO's order (j outer, i inner), skipping zero weights.
-// NC > 0 fixes the channel count at compile time for the common 1- and 3-channel cases.
-template <int NC>
-void accumulate(const float* const* rows, int ytaps, const float* wy, const int* cols, int xtaps,
-                const float* wx, float* pel, int nc_runtime = NC) {
-    const int nc = NC > 0 ? NC : nc_runtime;
-    for (int j = 0; j < ytaps; ++j) {
-        if (wy[j] == 0.0f) continue;
-        const float* row = rows[j];
-        for (int i = 0; i < xtaps; ++i) {
-            float wt = wy[j] * wx[i];
-            if (wt == 0.0f) continue;
-            const float* p = row + cols[i];
-            for (int c = 0; c < nc; ++c) pel[c] += wt * p[c];
+// One axis of OIIO's downsizing resize (ImageBufAlgo::resize with its default lanczos3,
+// stretched to one output pixel per tap unit, edges clamped, taps normalised to sum one):
+// for output sample o, the first source index and `taps` weights.
+struct AxisTaps {
+    int taps = 0;
+    std::vector<int> first;     // per output sample
+    std::vector<float> weight;  // per output sample, `taps` each
+    std::vector<char> live;     // false where the weights sum to zero (OIIO writes 0 there)
+};
+
+AxisTaps axis_taps(const OIIO::Filter2D& filter, bool along_x, int src_n, int dst_n) {
+    const float ratio = float(dst_n) / float(src_n);
+    const int rad = int(std::ceil(filter.width() / 2.0f / ratio));
+    AxisTaps a;
+    a.taps = 2 * rad + 1;
+    a.first.resize(dst_n);
+    a.weight.resize(size_t(dst_n) * a.taps);
+    a.live.resize(dst_n);
+    for (int o = 0; o < dst_n; ++o) {
+        float v = (float(o) + 0.5f) / float(dst_n) * float(src_n);
+        float f = std::floor(v), frac = v - f;
+        float* wt = &a.weight[size_t(o) * a.taps];
+        float total = 0.0f;
+        for (int i = 0; i < a.taps; ++i) {
+            float arg = ratio * (float(i - rad) - (frac - 0.5f));
+            wt[i] = along_x ? filter.xfilt(arg) : filter.yfilt(arg);
+            total += wt[i];
         }
+        if (total != 0.0f)
+            for (int i = 0; i < a.taps; ++i) wt[i] /= total;
+        a.first[o] = int(f) - rad;
+        a.live[o] = total != 0.0f;
     }
+    return a;
 }
 
-// accumulate<3> on the 4-float padded copy, the three channels in one SSE register: the
-// same separate multiply and add per channel (no FMA), so the same bits, a third the work.
-// cols are 3-float offsets (x·3) as for accumulate; rows are row indices into `padded`.
-void accumulate3(const float* padded, size_t row_stride, const int* rows, int ytaps,
-                 const float* wy, const int* cols, int xtaps, const float* wx, float* pel) {
-#if defined(__SSE2__)
-    __m128 acc = _mm_setzero_ps();
-    for (int j = 0; j < ytaps; ++j) {
-        if (wy[j] == 0.0f) continue;
-        const float* row = padded + size_t(rows[j]) * row_stride;
-        for (int i = 0; i < xtaps; ++i) {
-            float wt = wy[j] * wx[i];
-            if (wt == 0.0f) continue;
-            const float* p = row + size_t(cols[i] / 3) * 4;
-            acc = _mm_add_ps(acc, _mm_mul_ps(_mm_set1_ps(wt), _mm_loadu_ps(p)));
-        }
-    }
-    alignas(16) float a[4];
-    _mm_store_ps(a, acc);
-    for (int c = 0; c < 3; ++c) pel[c] = a[c];
-#else
-    std::vector<const float*> r(ytaps);
-    std::vector<int> c4(xtaps);
-    for (int j = 0; j < ytaps; ++j) r[j] = padded + size_t(rows[j]) * row_stride;
-    for (int i = 0; i < xtaps; ++i) c4[i] = cols[i] / 3 * 4;
-    accumulate<3>(r.data(), ytaps, wy, c4.data(), xtaps, wx, pel);
-#endif
-}
-
-bool resize_down_like_oiio(const Image& src, int w, int h, Image* out) {
-#if OIIO_VERSION_MAJOR == 2 && OIIO_VERSION_MINOR == 4
-    const float srcfw = float(src.width), srcfh = float(src.height);
-    const float xratio = float(w) / srcfw, yratio = float(h) / srcfh;
-    if (xratio > 1.0f || yratio > 1.0f) return false;
+// OIIO's lanczos3 is separable, so its 2D sum Σ_j Σ_i wy_j wx_i src equals a pass along x and
+// then one along y: (2r+1)·2 taps a pixel instead of (2r+1)², 4–6× less work for the factors
+// the fit and its report use. Same weights as OIIO (from its own Filter2D); the results differ
+// from resize_image only by float rounding (tests/fitting/test_photo.cpp).
+bool resize_down_separable(const Image& src, int w, int h, Image* out) {
+    if (w > src.width || h > src.height || w <= 0 || h <= 0) return false;
     std::unique_ptr<OIIO::Filter2D, void (*)(OIIO::Filter2D*)> filter(nullptr,
                                                                       OIIO::Filter2D::destroy);
     for (int i = 0, e = OIIO::Filter2D::num_filters(); i < e; ++i) {
@@ -356,102 +335,44 @@ bool resize_down_like_oiio(const Image& src, int w, int h, Image* out) {
             filter.reset(OIIO::Filter2D::create(fd.name, fd.width, fd.width));
     }
     if (!filter || !filter->separable()) return false;
+    const AxisTaps ax = axis_taps(*filter, true, src.width, w);
+    const AxisTaps ay = axis_taps(*filter, false, src.height, h);
     const int nc = src.channels;
-    const float dstpixelwidth = 1.0f / float(w), dstpixelheight = 1.0f / float(h);
-    const float filterrad = filter->width() / 2.0f;
-    const int radi = int(std::ceil(filterrad / xratio)), radj = int(std::ceil(filterrad / yratio));
-    const int xtaps = 2 * radi + 1, ytaps = 2 * radj + 1;
-    auto floorfrac = [](float v, int* vi) {
-        float f = std::floor(v);
-        *vi = int(f);
-        return v - f;
-    };
-    // The filter taps around a sample at `frac` within its source pixel, normalised to sum
-    // one as OIIO does (divided by their raw sum, when non-zero); returns the raw sum.
-    auto tap_weights = [&](bool along_x, float frac, float* wt) {
-        const float ratio = along_x ? xratio : yratio;
-        const int rad = along_x ? radi : radj, taps = 2 * rad + 1;
-        float total = 0.0f;
-        for (int i = 0; i < taps; ++i) {
-            float arg = ratio * (float(i - rad) - (frac - 0.5f));
-            wt[i] = along_x ? filter->xfilt(arg) : filter->yfilt(arg);
-            total += wt[i];
+    // Along x: every source row to w columns.
+    std::vector<float> tmp(size_t(w) * src.height * nc, 0.0f);
+    tbb::parallel_for(0, src.height, [&](int y) {
+        const float* row = &src.pixels[size_t(y) * src.width * nc];
+        float* t = &tmp[size_t(y) * w * nc];
+        for (int x = 0; x < w; ++x) {
+            if (!ax.live[x]) continue;
+            const float* wx = &ax.weight[size_t(x) * ax.taps];
+            float* o = t + size_t(x) * nc;
+            for (int i = 0; i < ax.taps; ++i) {
+                const float* p = row + size_t(std::clamp(ax.first[x] + i, 0, src.width - 1)) * nc;
+                for (int c = 0; c < nc; ++c) o[c] += wx[i] * p[c];
+            }
         }
-        if (total != 0.0f)
-            for (int i = 0; i < taps; ++i) wt[i] /= total;
-        return total;
-    };
-    // Per output column: first source column and normalised x weights.
-    std::vector<float> xw(size_t(w) * xtaps);
-    std::vector<int> x0(w);
-    std::vector<char> xnonzero(w);
-    for (int x = 0; x < w; ++x) {
-        float s = (float(x) + 0.5f) * dstpixelwidth;
-        int src_x;
-        float frac = floorfrac(s * srcfw, &src_x);
-        float* wx = &xw[size_t(x) * xtaps];
-        tap_weights(true, frac, wx);
-        float recheck = 0.0f;  // OIIO tests the sum of the normalised weights
-        for (int i = 0; i < xtaps; ++i) recheck += wx[i];
-        xnonzero[x] = recheck != 0.0f;
-        x0[x] = src_x - radi;
-    }
+    });
+    // Along y.
     *out = Image(w, h, nc);
     out->channel_names = src.channel_names;
-    // RGB padded to 4 floats a pixel, so that accumulate3 loads a whole pixel at once.
-    std::vector<float> padded;
-    if (nc == 3) {
-        padded.assign(size_t(src.width) * src.height * 4, 0.0f);
-        for (size_t p = 0; p < size_t(src.width) * src.height; ++p)
-            for (int c = 0; c < 3; ++c) padded[p * 4 + c] = src.pixels[p * 3 + c];
-    }
     tbb::parallel_for(0, h, [&](int y) {
-        std::vector<float> wy(ytaps);
-        std::vector<const float*> rows(ytaps);
-        std::vector<float> pel(nc);
-        std::vector<int> cols(xtaps), y_rows(ytaps);
-        float t = (float(y) + 0.5f) * dstpixelheight;
-        int src_y;
-        float frac = floorfrac(t * srcfh, &src_y);
-        const float total_y = tap_weights(false, frac, wy.data());
-        for (int j = 0; j < ytaps; ++j) {
-            int sy = std::clamp(src_y - radj + j, 0, src.height - 1);
-            rows[j] = &src.pixels[size_t(sy) * src.width * nc];
-            y_rows[j] = sy;
-        }
-        for (int x = 0; x < w; ++x) {
-            float* o = &out->pixels[(size_t(y) * w + x) * nc];
-            if (total_y == 0.0f) continue;  // stays zero, as OIIO writes
-            std::fill(pel.begin(), pel.end(), 0.0f);
-            if (xnonzero[x]) {
-                const float* wx = &xw[size_t(x) * xtaps];
-                for (int i = 0; i < xtaps; ++i)
-                    cols[i] = std::clamp(x0[x] + i, 0, src.width - 1) * nc;
-                if (nc == 3)
-                    accumulate3(padded.data(), size_t(src.width) * 4, y_rows.data(), ytaps,
-                                wy.data(), cols.data(), xtaps, wx, pel.data());
-                else if (nc == 1)
-                    accumulate<1>(rows.data(), ytaps, wy.data(), cols.data(), xtaps, wx,
-                                  pel.data());
-                else
-                    accumulate<0>(rows.data(), ytaps, wy.data(), cols.data(), xtaps, wx, pel.data(),
-                                  nc);
-            }
-            for (int c = 0; c < nc; ++c) o[c] = pel[c];
+        float* o = &out->pixels[size_t(y) * w * nc];
+        if (!ay.live[y]) return;
+        const float* wy = &ay.weight[size_t(y) * ay.taps];
+        for (int j = 0; j < ay.taps; ++j) {
+            const float* t = &tmp[size_t(std::clamp(ay.first[y] + j, 0, src.height - 1)) * w * nc];
+            for (size_t k = 0; k < size_t(w) * nc; ++k) o[k] += wy[j] * t[k];
         }
     });
     return true;
-#else
-    (void)src, (void)w, (void)h, (void)out;
-    return false;
-#endif
 }
 
 }  // namespace
 
 Image resize_down(const Image& img, int w, int h) {
     Image out;
-    if (resize_down_like_oiio(img, w, h, &out)) return out;
+    if (resize_down_separable(img, w, h, &out)) return out;
     return resize_image(img, w, h);
 }
 

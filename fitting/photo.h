@@ -35,8 +35,8 @@ void analysis_size(int w, int h, int resolution, int* out_w, int* out_h);
 /// direct 8× resize with OIIO's wide filter costs 20× more for the same result).
 Image downsample(const Image& img, int w, int h);
 
-/// resize_image(img, w, h), bit for bit, ~5x faster when downsizing (the same arithmetic on
-/// the raw buffer; see photo.cpp); upsizing is resize_image itself.
+/// resize_image(img, w, h) up to float rounding, 4–6× faster when downsizing (OIIO's filter
+/// applied separably; see photo.cpp); upsizing is resize_image itself.
 Image resize_down(const Image& img, int w, int h);
 
 /// c = max(c, kMinReflectance) on the colour channels.

@@ -45,19 +45,6 @@ Image registration_channels(const Image& linear, Rgb sigma_h) {
 
 namespace {
 
-float sample_bilinear(const Image& img, double x, double y, int c) {
-    // Pixel centres at i + 0.5.
-    double fx = std::clamp(x - 0.5, 0.0, double(img.width - 1));
-    double fy = std::clamp(y - 0.5, 0.0, double(img.height - 1));
-    int x0 = std::min(int(fx), img.width - 2 < 0 ? 0 : img.width - 2);
-    int y0 = std::min(int(fy), img.height - 2 < 0 ? 0 : img.height - 2);
-    int x1 = std::min(x0 + 1, img.width - 1), y1 = std::min(y0 + 1, img.height - 1);
-    double tx = fx - x0, ty = fy - y0;
-    double top = img.at(x0, y0, c) * (1 - tx) + img.at(x1, y0, c) * tx;
-    double bot = img.at(x0, y1, c) * (1 - tx) + img.at(x1, y1, c) * tx;
-    return float(top * (1 - ty) + bot * ty);
-}
-
 Image blur(const Image& img, double sigma) {
     int r = int(std::ceil(2.5 * sigma));
     std::vector<float> k(2 * r + 1);
@@ -104,18 +91,32 @@ struct Residual {
     std::array<double, 6> b{};
 };
 
+// `e` is scratch space, reused across iterations: a fresh vector per call meant fresh pages
+// from the kernel each time (a tenth of the fit's time went to page faults).
 Residual residual(const RegistrationTemplate::Level& L, const Image& mov, const AffineWarp& w_level,
-                  bool with_b) {
+                  bool with_b, std::vector<double>& e) {
     Residual r;
     const int nc = L.ref.channels;
     const size_t n = L.pixels.size();
-    std::vector<double> e(n * nc);
+    e.resize(n * nc);
     std::vector<double> mean(nc, 0.0);
+    const int mw = mov.width, mh = mov.height;
+    const int xmax = std::max(mw - 2, 0), ymax = std::max(mh - 2, 0);
     for (size_t i = 0; i < n; ++i) {
         int x = L.pixels[i] % L.ref.width, y = L.pixels[i] / L.ref.width;
         Vec2 p = w_level.apply(x + 0.5, y + 0.5);
+        // Bilinear at p (pixel centres at i + 0.5, edges clamped), weights shared by channels.
+        double fx = std::clamp(double(p.x) - 0.5, 0.0, double(mw - 1));
+        double fy = std::clamp(double(p.y) - 0.5, 0.0, double(mh - 1));
+        int x0 = std::min(int(fx), xmax), y0 = std::min(int(fy), ymax);
+        int x1 = std::min(x0 + 1, mw - 1), y1 = std::min(y0 + 1, mh - 1);
+        double tx = fx - x0, ty = fy - y0;
+        const float* r0 = &mov.pixels[(size_t(y0) * mw) * nc];
+        const float* r1 = &mov.pixels[(size_t(y1) * mw) * nc];
         for (int c = 0; c < nc; ++c) {
-            double v = sample_bilinear(mov, p.x, p.y, c) - L.ref.at(x, y, c);
+            double top = r0[x0 * nc + c] * (1 - tx) + r0[x1 * nc + c] * tx;
+            double bot = r1[x0 * nc + c] * (1 - tx) + r1[x1 * nc + c] * tx;
+            double v = float(top * (1 - ty) + bot * ty) - L.ref.at(x, y, c);
             e[i * nc + c] = v;
             mean[c] += v;
         }
@@ -194,27 +195,29 @@ RegistrationTemplate::RegistrationTemplate(const Image& reference, const Image& 
 }
 
 RegistrationResult register_affine(const RegistrationTemplate& tmpl, const Image& moving,
-                                   const AffineWarp& initial) {
+                                   const AffineWarp& initial, int coarsest) {
     RegistrationResult result;
     AffineWarp start = initial;
     start.cx = 0.5 * tmpl.width();  // the steepest-descent images are taken about the centre
     start.cy = 0.5 * tmpl.height();
     result.warp = start;
     const auto& levels = tmpl.levels();
+    const int top = std::clamp(coarsest, 0, int(levels.size()) - 1);
     std::vector<Image> movs{moving};
-    while (movs.size() < levels.size()) movs.push_back(half(movs.back(), false));
+    while (int(movs.size()) <= top) movs.push_back(half(movs.back(), false));
     for (Image& m : movs) m = blur(m, 1.0);
 
-    result.rms_before = residual(levels[0], movs[0], start, false).rms;
+    std::vector<double> scratch;
+    result.rms_before = residual(levels[0], movs[0], start, false, scratch).rms;
     AffineWarp w = start;
     bool all_converged = true;
-    for (int li = int(levels.size()) - 1; li >= 0; --li) {
+    for (int li = top; li >= 0; --li) {
         const auto& L = levels[li];
         if (L.pixels.size() < 32) continue;
         bool converged = false;
         for (int it = 0; it < 50; ++it) {
             ++result.iterations;
-            Residual r = residual(L, movs[li], at_level(w, L.scale), true);
+            Residual r = residual(L, movs[li], at_level(w, L.scale), true, scratch);
             std::vector<double> dp;
             try {
                 dp = solve_linear(L.hessian, 6, std::vector<double>(r.b.begin(), r.b.end()), 1);
@@ -247,7 +250,8 @@ RegistrationResult register_affine(const RegistrationTemplate& tmpl, const Image
     bool sane = std::abs(w.t[0]) < 0.25 * size && std::abs(w.t[1]) < 0.25 * size;
     for (int k = 0; k < 4; ++k)
         sane = sane && std::abs(w.a[k] - (k == 0 || k == 3 ? 1.0 : 0.0)) < 0.2;
-    result.rms_after = sane ? residual(levels[0], movs[0], w, false).rms : result.rms_before;
+    result.rms_after =
+        sane ? residual(levels[0], movs[0], w, false, scratch).rms : result.rms_before;
     if (!sane || result.rms_after > result.rms_before) {
         result.warp = start;
         result.rms_after = result.rms_before;
@@ -266,7 +270,8 @@ Image warp_image(const Image& img, const AffineWarp& warp) {
         wts = {-0.5 * t3 + t2 - 0.5 * t, 1.5 * t3 - 2.5 * t2 + 1, -1.5 * t3 + 2 * t2 + 0.5 * t,
                0.5 * t3 - 0.5 * t2};
     };
-    Image out(img.width, img.height, img.channels);
+    const int nc = img.channels;
+    Image out(img.width, img.height, nc);
     out.channel_names = img.channel_names;
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
@@ -276,14 +281,17 @@ Image warp_image(const Image& img, const AffineWarp& warp) {
             std::array<double, 4> wx, wy;
             cubic(fx - ix, wx);
             cubic(fy - iy, wy);
-            for (int c = 0; c < img.channels; ++c) {
+            // The 4×4 neighbourhood's offsets, edges clamped, once for all channels.
+            size_t col[4], row[4];
+            for (int i = 0; i < 4; ++i) {
+                col[i] = size_t(std::clamp(ix - 1 + i, 0, img.width - 1)) * nc;
+                row[i] = size_t(std::clamp(iy - 1 + i, 0, img.height - 1)) * img.width * nc;
+            }
+            for (int c = 0; c < nc; ++c) {
                 double s = 0;
-                for (int j = 0; j < 4; ++j) {
-                    int yy = std::clamp(iy - 1 + j, 0, img.height - 1);
+                for (int j = 0; j < 4; ++j)
                     for (int i = 0; i < 4; ++i)
-                        s +=
-                            wy[j] * wx[i] * img.at(std::clamp(ix - 1 + i, 0, img.width - 1), yy, c);
-                }
+                        s += wy[j] * wx[i] * img.pixels[row[j] + col[i] + size_t(c)];
                 out.at(x, y, c) = float(s);
             }
         }

@@ -60,9 +60,11 @@ class RegistrationTemplate {
     std::vector<Level> levels_;
 };
 
-/// Registers `moving` (from registration_channels) to the template, starting from `initial`.
+/// Registers `moving` (from registration_channels) to the template, starting from `initial`,
+/// coarse to fine from pyramid level `coarsest` (clamped to the template's levels; the
+/// default, all of them). A refinement from a warp already known to be close starts at 0.
 RegistrationResult register_affine(const RegistrationTemplate& reference, const Image& moving,
-                                   const AffineWarp& initial);
+                                   const AffineWarp& initial, int coarsest = 1 << 20);
 
 /// Resamples `img` at warp(x) for every pixel x (Catmull-Rom bicubic, edges clamped), so the
 /// result is in the reference's frame.
