@@ -26,9 +26,11 @@ namespace blanch {
 namespace {
 
 // Probability that a scattering event samples a guided strategy (Cycles uses 0.5 for an
-// isotropic phase; 0.75 cuts flights per walk by another quarter at no variance cost in the
-// slab tests), and the throughput below which Russian roulette starts.
-constexpr float kGuidedFraction = 0.75f;
+// isotropic phase; 0.75 cut flights per walk by another quarter at no variance cost in the
+// slab tests; 0.9 cuts another 10 % on the default hand, 9.5 → 8.6, for +4 % standard error in
+// red and −3 % in green and blue: `blanch bench --mode subsurface --walks 1000`), and the
+// throughput below which Russian roulette starts.
+constexpr float kGuidedFraction = 0.9f;
 constexpr float kRouletteBelow = 0.05f;
 
 Rgb transmittance(Rgb sigma_t, float t) {

@@ -72,6 +72,12 @@ int cmd_bench(const Args& args) {
                       double(walks.flights) / walks.seconds * 1e-6, walks.mflights_cpu_s(),
                       walks.mflights_cpu_s() / raw.single_mrays_cpu_s);
         std::cout << buf;
+        Rgb m = walks.mean_weight(), e = walks.weight_error();
+        std::snprintf(buf, sizeof buf,
+                      "walk exit weight:    %.4f %.4f %.4f (± %.6f %.6f %.6f); error² × CPU-s "
+                      "%.3g (lower is more efficient)\n",
+                      m.x, m.y, m.z, e.x, e.y, e.z, walks.inefficiency());
+        std::cout << buf;
     }
     if (!json_out.empty()) {
         std::snprintf(buf, sizeof buf,

@@ -6,7 +6,9 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <variant>
 #include <vector>
@@ -88,13 +90,19 @@ WalkRates measure_walks(const Scene& scene, uint64_t count, int threads) {
                       [&](const tbb::blocked_range<size_t>& br) {
                           EmbreeScene::set_thread_flags();
                           WalkStats stats;
+                          Vec3 sum(0.0f), sum2(0.0f);
                           for (size_t i = br.begin(); i != br.end(); ++i) {
                               const Entry& e = entries[i];
                               Pcg32 rng(hash_ints(i, 0x3b1du));
-                              random_walk(*scene.geometry, e.at, e.sigma_s, e.sigma_t, rng, 256,
-                                          &stats);
+                              auto r = random_walk(*scene.geometry, e.at, e.sigma_s, e.sigma_t, rng,
+                                                   256, &stats);
+                              if (!r) continue;
+                              sum += r->weight;
+                              sum2 += r->weight * r->weight;
                           }
                           std::lock_guard<std::mutex> lock(mutex);
+                          out.weight_sum += sum;
+                          out.weight_sq_sum += sum2;
                           out.exited += stats.exited;
                           out.leaked += stats.leaked;
                           out.flights += stats.flights;
@@ -103,6 +111,20 @@ WalkRates measure_walks(const Scene& scene, uint64_t count, int threads) {
     out.cpu_seconds = process_cpu_seconds() - c0;
     out.walks = entries.size();
     return out;
+}
+
+Rgb WalkRates::weight_error() const {
+    if (walks < 2) return Rgb(0.0f);
+    Rgb m = mean_weight(), out;
+    for (int c = 0; c < 3; ++c)
+        out[c] =
+            std::sqrt(std::max(0.0f, weight_sq_sum[c] / float(walks) - m[c] * m[c]) / float(walks));
+    return out;
+}
+
+double WalkRates::inefficiency() const {
+    Rgb e = weight_error();
+    return double(e.x * e.x + e.y * e.y + e.z * e.z) * cpu_seconds;
 }
 
 }  // namespace blanch

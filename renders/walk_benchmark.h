@@ -14,6 +14,13 @@ struct WalkRates {
     uint64_t leaked = 0;   // walks that found the mesh open (WalkStats::leaked)
     uint64_t flights = 0;  // free flights traced, one ray each
     double seconds = 0, cpu_seconds = 0;
+    Rgb weight_sum{0.0f}, weight_sq_sum{0.0f};  // of the exit weights (0 for walks that end)
+    /// Mean exit weight per channel (the probability of leaving) and its standard error.
+    Rgb mean_weight() const { return walks ? weight_sum / float(walks) : Rgb(0.0f); }
+    Rgb weight_error() const;
+    /// Work-normalised variance: standard error² × CPU-seconds, summed over channels; lower
+    /// is better. A change that saves flights but adds noise shows up here.
+    double inefficiency() const;
     double flights_per_walk() const { return walks ? double(flights) / double(walks) : 0; }
     double mflights_cpu_s() const { return cpu_seconds > 0 ? flights / cpu_seconds * 1e-6 : 0; }
 };
