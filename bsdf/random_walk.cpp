@@ -157,9 +157,11 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
     const bool known = entry.prim < scene.mesh().triangle_count();
     const float opposite = known ? scene.thickness(entry.prim, n) : 0.0f;
     // +1 if the mesh is wound counter-clockwise seen from outside the medium, −1 if inside out,
-    // 0 if unknown (every hit is then an exit).
-    const float winding =
-        !known ? 0.0f : (dot(scene.winding_normal(entry.prim), n) >= 0 ? 1.0f : -1.0f);
+    // 0 if unknown or inconsistent across the mesh: every hit is then an exit, and a start
+    // outside a convex edge goes undetected.
+    const float winding = !known || !scene.consistently_wound()
+                              ? 0.0f
+                              : (dot(scene.winding_normal(entry.prim), n) >= 0 ? 1.0f : -1.0f);
     const float diffusion_length = nu0 / sigma_t_guide;
     // A walk that leaves the mesh's bounds has found a hole: it would never come back.
     const Vec3 slack(0.01f * length(scene.bounds_max() - scene.bounds_min()));

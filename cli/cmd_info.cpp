@@ -32,9 +32,12 @@ int cmd_info(const Args& args) {
     }
     Scene scene = build_scene(job, asset);
     Vec3 lo = scene.geometry->bounds_min(), hi = scene.geometry->bounds_max();
-    std::printf("refined mesh: %zu triangles, %zu vertices (%s, level %d)\n",
+    std::printf("refined mesh: %zu triangles, %zu vertices (%s, level %d), winding %s\n",
                 scene.geometry->mesh().triangle_count(), scene.geometry->mesh().positions.size(),
-                job.subdivision_scheme.c_str(), job.subdivision_level);
+                job.subdivision_scheme.c_str(), job.subdivision_level,
+                scene.geometry->consistently_wound()
+                    ? "consistent"
+                    : "inconsistent (random walks cannot tell leaks from exits)");
     std::printf(
         "bounds: [%.4f, %.4f, %.4f] .. [%.4f, %.4f, %.4f], centre [%.4f, %.4f, %.4f], radius "
         "%.4f\n",

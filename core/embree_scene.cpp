@@ -7,8 +7,13 @@
 #include <tbb/parallel_for.h>
 #include <xmmintrin.h>
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/hash.h"
 
 namespace blanch {
 
@@ -87,7 +92,32 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
     return true;
 }
 
+// Directed edges between welded vertices: a pair of triangles wound alike traverses their
+// shared edge in the same direction, so the same directed edge appears twice.
+static bool winding_agrees(const TriangleMesh& mesh) {
+    std::unordered_map<uint64_t, uint32_t> weld;  // position bits -> welded id
+    weld.reserve(mesh.positions.size());
+    std::vector<uint32_t> id(mesh.positions.size());
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+        Vec3 p = mesh.positions[v];
+        uint32_t bits[3];
+        std::memcpy(bits, &p, sizeof bits);
+        uint64_t key = hash_ints(bits[0], bits[1], bits[2]);
+        id[v] = weld.emplace(key, uint32_t(weld.size())).first->second;
+    }
+    std::unordered_set<uint64_t> directed;
+    directed.reserve(mesh.indices.size());
+    for (size_t t = 0; t < mesh.triangle_count(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            uint32_t a = id[mesh.indices[3 * t + k]], b = id[mesh.indices[3 * t + (k + 1) % 3]];
+            if (a == b) continue;  // degenerate
+            if (!directed.insert(uint64_t(a) << 32 | b).second) return false;
+        }
+    return true;
+}
+
 void EmbreeScene::compute_faces() {
+    consistently_wound_ = winding_agrees(mesh_);
     const size_t n = mesh_.triangle_count();
     faces_.assign(n, Face{});
     for (size_t t = 0; t < n; ++t) {

@@ -39,6 +39,10 @@ class EmbreeScene {
     }
     /// Unit normal of triangle `prim` from its winding (counter-clockwise: toward the viewer).
     Vec3 winding_normal(uint32_t prim) const { return faces_[prim].normal; }
+    /// True if every edge shared by two triangles (vertices welded by position, so UV seams
+    /// count as shared) is traversed in opposite directions by them: the winding agrees
+    /// across the whole mesh, whichever way it faces.
+    bool consistently_wound() const { return consistently_wound_; }
     Vec3 bounds_min() const { return lo_; }
     Vec3 bounds_max() const { return hi_; }
     RTCScene handle() const { return scene_; }
@@ -57,6 +61,7 @@ class EmbreeScene {
         float depth_behind = 0, depth_in_front = 0;
     };
     std::vector<Face> faces_;
+    bool consistently_wound_ = true;
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     Vec3 lo_, hi_;

@@ -383,6 +383,36 @@ TEST(EmbreeScene, ThicknessIsTheDepthBelowEachTriangle) {
     EXPECT_EQ(box.thickness(12, Vec3(0, 0, 1)), 0.0f);  // no such triangle
 }
 
+// A box whose bottom face alone is wound inside out: the mesh says its winding is
+// inconsistent (the good box and the wholly flipped one say it is consistent), and walks
+// entering the top face still leave through every face, bottom included, with outward normals:
+// the winding is not trusted where it disagrees with itself.
+TEST(RandomWalk, InconsistentWindingStillExits) {
+    const Vec3 lo(-1e-3f, -1e-3f, -0.5e-3f), hi(1e-3f, 1e-3f, 0.5e-3f);
+    TriangleMesh mixed = make_box(lo, hi);
+    for (int t = 0; t < 2; ++t) std::swap(mixed.indices[3 * t + 1], mixed.indices[3 * t + 2]);
+    EmbreeScene good(make_box(lo, hi)), flipped(make_box(lo, hi, true)), scene(mixed);
+    EXPECT_TRUE(good.consistently_wound());
+    EXPECT_TRUE(flipped.consistently_wound());
+    EXPECT_FALSE(scene.consistently_wound());
+    SubsurfaceCoefficients c = coefficients_from_albedo(Rgb(0.9f), kSkinMfpMm);
+    int bottom = 0, exits = 0;
+    const int n = 4000;
+    for (int i = 0; i < n; ++i) {
+        Pcg32 rng(hash_ints(41, i));
+        Vec3 entry(0.5e-3f * (2 * rng.next_float() - 1), 0.5e-3f * (2 * rng.next_float() - 1),
+                   hi.z);
+        Vec3 d = cosine_inward(kUp, rng);
+        auto r = random_walk(scene, entry_at(scene, entry, kUp, d), c.sigma_s, c.sigma_t, rng);
+        if (!r) continue;
+        ++exits;
+        ASSERT_GT(dot(r->ng, r->p - (lo + hi) * 0.5f), 0.0f) << "walk " << i;
+        if (r->ng.z < -0.5f) ++bottom;
+    }
+    EXPECT_GT(exits, n / 2);
+    EXPECT_GT(bottom, n / 50);  // through the flipped face too
+}
+
 // Guiding toward the far side of a thin slab (the entry triangle's thickness) sends more walks
 // through it, so the transmitted light has less noise, and changes nothing in expectation:
 // reflectance and transmittance agree with walks that know nothing of the entry.
