@@ -21,14 +21,20 @@
 namespace blanch {
 
 struct BSDFSample {
-    Vec3 wi;       // local frame, unit length
-    Rgb weight;    // eval(wo, wi) / pdf
-    float pdf = 0; // solid angle
+    Vec3 wi;        // local frame, unit length
+    Rgb weight;     // eval(wo, wi) / pdf
+    float pdf = 0;  // solid angle
 };
 
 /// Local-frame helpers shared by BxDFs.
-inline float cos_theta(Vec3 w) { return w.z; }
-inline float abs_cos_theta(Vec3 w) { return std::abs(w.z); }
-inline bool same_hemisphere(Vec3 a, Vec3 b) { return a.z * b.z > 0; }
+inline float cos_theta(Vec3 w) {
+    return w.z;
+}
+inline float abs_cos_theta(Vec3 w) {
+    return std::abs(w.z);
+}
+inline bool same_hemisphere(Vec3 a, Vec3 b) {
+    return a.z * b.z > 0;
+}
 
 }  // namespace blanch

@@ -14,8 +14,8 @@ ArgParser::ArgParser(std::string command, std::string usage, std::string about)
     flag("-h,--help", "show this help and exit", nullptr);
 }
 
-void ArgParser::add(const std::string& names, const std::string& metavar, const std::string& help, bool takes_value,
-                    std::function<void(const std::string&)> set) {
+void ArgParser::add(const std::string& names, const std::string& metavar, const std::string& help,
+                    bool takes_value, std::function<void(const std::string&)> set) {
     Opt o;
     std::stringstream ss(names);
     std::string n;
@@ -27,12 +27,13 @@ void ArgParser::add(const std::string& names, const std::string& metavar, const 
     opts_.push_back(std::move(o));
 }
 
-void ArgParser::option(const std::string& names, const std::string& metavar, const std::string& help,
-                       std::string* out) {
+void ArgParser::option(const std::string& names, const std::string& metavar,
+                       const std::string& help, std::string* out) {
     add(names, metavar, help, true, [out](const std::string& v) { *out = v; });
 }
 
-void ArgParser::option(const std::string& names, const std::string& metavar, const std::string& help, int* out) {
+void ArgParser::option(const std::string& names, const std::string& metavar,
+                       const std::string& help, int* out) {
     add(names, metavar, help, true, [out, names](const std::string& v) {
         size_t used = 0;
         long long x = 0;
@@ -47,7 +48,8 @@ void ArgParser::option(const std::string& names, const std::string& metavar, con
     });
 }
 
-void ArgParser::option(const std::string& names, const std::string& metavar, const std::string& help, double* out) {
+void ArgParser::option(const std::string& names, const std::string& metavar,
+                       const std::string& help, double* out) {
     add(names, metavar, help, true, [out, names](const std::string& v) {
         size_t used = 0;
         double x = 0;
@@ -56,13 +58,14 @@ void ArgParser::option(const std::string& names, const std::string& metavar, con
         } catch (...) {
             used = 0;
         }
-        if (used != v.size() || !std::isfinite(x)) throw UsageError(names + ": expected a number, got '" + v + "'");
+        if (used != v.size() || !std::isfinite(x))
+            throw UsageError(names + ": expected a number, got '" + v + "'");
         *out = x;
     });
 }
 
-void ArgParser::option(const std::string& names, const std::string& metavar, const std::string& help,
-                       std::vector<std::string>* out) {
+void ArgParser::option(const std::string& names, const std::string& metavar,
+                       const std::string& help, std::vector<std::string>* out) {
     add(names, metavar, help, true, [out](const std::string& v) { out->push_back(v); });
 }
 
@@ -72,12 +75,14 @@ void ArgParser::flag(const std::string& names, const std::string& help, bool* ou
     });
 }
 
-void ArgParser::positional(const std::string& metavar, const std::string& help, std::vector<std::string>* out,
-                           int min_count, int max_count) {
-    pos_.push_back({metavar, help, min_count, max_count, [out](const std::string& v) { out->push_back(v); }});
+void ArgParser::positional(const std::string& metavar, const std::string& help,
+                           std::vector<std::string>* out, int min_count, int max_count) {
+    pos_.push_back(
+        {metavar, help, min_count, max_count, [out](const std::string& v) { out->push_back(v); }});
 }
 
-void ArgParser::positional(const std::string& metavar, const std::string& help, std::string* out, bool required) {
+void ArgParser::positional(const std::string& metavar, const std::string& help, std::string* out,
+                           bool required) {
     pos_.push_back({metavar, help, required ? 1 : 0, 1, [out](const std::string& v) { *out = v; }});
 }
 
@@ -104,7 +109,8 @@ bool ArgParser::parse(const std::vector<std::string>& args) {
             only_positional = true;
             continue;
         }
-        if (!only_positional && a.size() > 1 && a[0] == '-' && !(std::isdigit((unsigned char)a[1]) || a[1] == '.')) {
+        if (!only_positional && a.size() > 1 && a[0] == '-' &&
+            !(std::isdigit((unsigned char)a[1]) || a[1] == '.')) {
             std::string value;
             bool has_inline = false;
             if (auto eq = a.find('='); eq != std::string::npos && a.rfind("--", 0) == 0) {
@@ -117,7 +123,8 @@ bool ArgParser::parse(const std::vector<std::string>& args) {
                 return false;
             }
             Opt* o = find(a);
-            if (!o) throw UsageError("unknown option '" + a + "' (see blanch " + command_ + " --help)");
+            if (!o)
+                throw UsageError("unknown option '" + a + "' (see blanch " + command_ + " --help)");
             o->seen = true;
             if (o->takes_value) {
                 if (!has_inline) {
@@ -140,7 +147,8 @@ bool ArgParser::parse(const std::vector<std::string>& args) {
             p.add(positionals[k++]);
             ++taken;
         }
-        if (taken < p.min_count) throw UsageError("missing " + p.metavar + " (see blanch " + command_ + " --help)");
+        if (taken < p.min_count)
+            throw UsageError("missing " + p.metavar + " (see blanch " + command_ + " --help)");
     }
     if (k < positionals.size()) throw UsageError("unexpected argument '" + positionals[k] + "'");
     return true;
@@ -151,14 +159,18 @@ std::string ArgParser::help_text() const {
     o << "usage: blanch " << command_ << " " << usage_ << "\n\n" << about_ << "\n";
     if (!pos_.empty()) {
         o << "\narguments:\n";
-        for (auto& p : pos_) o << "  " << p.metavar << std::string(p.metavar.size() < 22 ? 22 - p.metavar.size() : 1, ' ') << p.help << "\n";
+        for (auto& p : pos_)
+            o << "  " << p.metavar
+              << std::string(p.metavar.size() < 22 ? 22 - p.metavar.size() : 1, ' ') << p.help
+              << "\n";
     }
     o << "\noptions:\n";
     for (auto& op : opts_) {
         std::string left;
         for (size_t i = 0; i < op.names.size(); ++i) left += (i ? ", " : "") + op.names[i];
         if (op.takes_value) left += " " + op.metavar;
-        o << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << op.help << "\n";
+        o << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << op.help
+          << "\n";
     }
     return o.str();
 }

@@ -8,23 +8,27 @@
 namespace blanch::cli {
 
 class ArgParser {
-public:
+  public:
     /// `usage` is the synopsis after the command name, `about` a paragraph for --help.
     ArgParser(std::string command, std::string usage, std::string about);
 
     /// Option with a value: names like "-o,--output". Parsed with std::stod / std::stoi.
-    void option(const std::string& names, const std::string& metavar, const std::string& help, std::string* out);
-    void option(const std::string& names, const std::string& metavar, const std::string& help, int* out);
-    void option(const std::string& names, const std::string& metavar, const std::string& help, double* out);
+    void option(const std::string& names, const std::string& metavar, const std::string& help,
+                std::string* out);
+    void option(const std::string& names, const std::string& metavar, const std::string& help,
+                int* out);
+    void option(const std::string& names, const std::string& metavar, const std::string& help,
+                double* out);
     /// Repeatable option collecting every value.
     void option(const std::string& names, const std::string& metavar, const std::string& help,
                 std::vector<std::string>* out);
     /// Boolean switch.
     void flag(const std::string& names, const std::string& help, bool* out);
     /// Positional arguments, in order; the last one may take several (max_count < 0: any).
-    void positional(const std::string& metavar, const std::string& help, std::vector<std::string>* out,
-                    int min_count, int max_count);
-    void positional(const std::string& metavar, const std::string& help, std::string* out, bool required);
+    void positional(const std::string& metavar, const std::string& help,
+                    std::vector<std::string>* out, int min_count, int max_count);
+    void positional(const std::string& metavar, const std::string& help, std::string* out,
+                    bool required);
 
     /// Parses argv (without the program and command names). Returns false when --help was
     /// printed (the caller returns 0). Throws UsageError on a bad command line.
@@ -33,7 +37,7 @@ public:
     bool given(const std::string& name) const;
     std::string help_text() const;
 
-private:
+  private:
     struct Opt {
         std::vector<std::string> names;
         std::string metavar, help;
@@ -47,8 +51,8 @@ private:
         std::function<void(const std::string&)> add;
     };
     Opt* find(const std::string& name);
-    void add(const std::string& names, const std::string& metavar, const std::string& help, bool takes_value,
-             std::function<void(const std::string&)> set);
+    void add(const std::string& names, const std::string& metavar, const std::string& help,
+             bool takes_value, std::function<void(const std::string&)> set);
     std::string command_, usage_, about_;
     std::vector<Opt> opts_;
     std::vector<Pos> pos_;

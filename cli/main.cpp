@@ -23,8 +23,10 @@ const Command kCommands[] = {
     {"compare", blanch::cli::cmd_compare, "naive vs shader vs subsurface skin, with error maps"},
     {"info", blanch::cli::cmd_info, "print what a job resolves to: joints, mesh, bounds, camera"},
     {"bake", blanch::cli::cmd_bake, "bake the stia and base textures of the hand's fingertips"},
-    {"simulate", blanch::cli::cmd_simulate, "MuJoCo grasp simulation with the grip controller -> force log"},
-    {"trace", blanch::cli::cmd_trace, "image sequence driven by a recorded force trace (resumable)"},
+    {"simulate", blanch::cli::cmd_simulate,
+     "MuJoCo grasp simulation with the grip controller -> force log"},
+    {"trace", blanch::cli::cmd_trace,
+     "image sequence driven by a recorded force trace (resumable)"},
     {"turntable", blanch::cli::cmd_turntable, "camera orbit of a job at fixed forces (resumable)"},
 };
 

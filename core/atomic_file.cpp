@@ -24,11 +24,14 @@ std::string temporary_path_for(const std::string& path) {
     return (p.parent_path() / name).string();
 }
 
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write) {
     fs::path parent = fs::path(path).parent_path();
     std::error_code ec;
     if (!parent.empty()) fs::create_directories(parent, ec);
-    if (ec) throw std::runtime_error(path + ": cannot create folder " + parent.string() + ": " + ec.message());
+    if (ec)
+        throw std::runtime_error(path + ": cannot create folder " + parent.string() + ": " +
+                                 ec.message());
     std::string tmp = temporary_path_for(path);
     try {
         write(tmp);

@@ -11,7 +11,8 @@ std::string temporary_path_for(const std::string& path);
 
 /// Calls write(tmp) and renames tmp over `path`; removes tmp and rethrows if write throws.
 /// Creates missing parent folders.
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
 
 /// Writes text to a file atomically (JSON, CSV reports).
 void write_text_file(const std::string& path, const std::string& text);

@@ -7,7 +7,7 @@
 namespace blanch {
 
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(std::string file, int line, const std::string& what)
         : std::runtime_error(what), file_(std::move(file)), line_(line) {}
     InputError(std::string file, const std::string& what) : InputError(std::move(file), 0, what) {}
@@ -21,14 +21,14 @@ public:
         return m + what();
     }
 
-private:
+  private:
     std::string file_;
     int line_;
 };
 
 /// A bad command line (unknown flag, missing value): exit 2 with a usage hint.
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

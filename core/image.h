@@ -15,7 +15,8 @@ struct Image {
     std::vector<float> pixels;               // size width*height*channels
 
     Image() = default;
-    Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.0f) {}
+    Image(int w, int h, int c)
+        : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.0f) {}
     float& at(int x, int y, int c) { return pixels[(size_t(y) * width + x) * channels + c]; }
     float at(int x, int y, int c) const { return pixels[(size_t(y) * width + x) * channels + c]; }
     Rgb rgb(int x, int y) const {
@@ -25,7 +26,10 @@ struct Image {
     void set_rgb(int x, int y, Rgb c) {
         float* p = &pixels[(size_t(y) * width + x) * channels];
         p[0] = c.x;
-        if (channels >= 3) { p[1] = c.y; p[2] = c.z; }
+        if (channels >= 3) {
+            p[1] = c.y;
+            p[2] = c.z;
+        }
     }
     bool empty() const { return pixels.empty(); }
 };

@@ -13,8 +13,8 @@ namespace blanch {
 
 struct PlotSeries {
     enum class Style { Line, Points, LinePoints };
-    std::string label;          // shown in the legend; empty: not listed
-    std::vector<double> x, y;   // same length
+    std::string label;               // shown in the legend; empty: not listed
+    std::vector<double> x, y;        // same length
     Rgb color{0.12f, 0.47f, 0.71f};  // display (sRGB-encoded) colour in [0, 1]
     Style style = Style::Line;
 };
@@ -22,8 +22,8 @@ struct PlotSeries {
 struct PlotSpec {
     std::string title, x_label, y_label;
     std::vector<PlotSeries> series;
-    std::vector<double> x_markers;          // vertical dashed lines (e.g. rendered frames)
-    std::optional<double> y_min, y_max;     // default: from the data, padded
+    std::vector<double> x_markers;       // vertical dashed lines (e.g. rendered frames)
+    std::optional<double> y_min, y_max;  // default: from the data, padded
     std::optional<double> x_min, x_max;
     int width = 800, height = 500;
 };

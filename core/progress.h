@@ -10,7 +10,7 @@
 namespace blanch {
 
 class Progress {
-public:
+  public:
     /// `total` units of work (e.g. tiles); `rate_unit` names what advance()'s `count` counts
     /// (e.g. "samples"). quiet: print nothing at all.
     Progress(std::string label, uint64_t total, std::string rate_unit, bool quiet);
@@ -21,7 +21,7 @@ public:
     void finish();
     double elapsed_s() const;
 
-private:
+  private:
     void draw(bool final_line);
     std::string label_, unit_;
     uint64_t total_;

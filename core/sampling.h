@@ -27,7 +27,9 @@ inline Vec3 sample_cosine_hemisphere(Vec2 u) {
     float z = std::sqrt(std::max(0.0f, 1 - d.x * d.x - d.y * d.y));
     return {d.x, d.y, z};
 }
-inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta * kInvPi; }
+inline float cosine_hemisphere_pdf(float cos_theta) {
+    return cos_theta * kInvPi;
+}
 
 /// Uniform direction on the unit sphere; pdf = 1 / 4π.
 inline Vec3 sample_uniform_sphere(Vec2 u) {

@@ -2,8 +2,6 @@
 // colour type, depth, filter and compression level it handles; nullopt for what it leaves to
 // OIIO; InputError for corrupt files; and the fit's photo reader giving the same bits through
 // it as through OIIO.
-#include "core/png_reader.h"
-
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <libdeflate.h>
@@ -16,6 +14,7 @@
 
 #include "core/color.h"
 #include "core/error.h"
+#include "core/png_reader.h"
 #include "fitting/photo.h"
 
 using namespace blanch;

@@ -13,11 +13,12 @@ namespace blanch::testing {
 /// Unit icosphere (radius r, centre c) subdivided `levels` times, outward winding.
 inline TriangleMesh icosphere(Vec3 c, float r, int levels) {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    std::vector<uint32_t> f = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6,
-                               7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10,
-                               8, 6, 7, 9, 8, 1};
+    std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                           {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                           {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<uint32_t> f = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                               4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                               6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
     for (auto& p : v) p = normalize(p);
     for (int l = 0; l < levels; ++l) {
         std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
@@ -47,8 +48,9 @@ inline TriangleMesh icosphere(Vec3 c, float r, int levels) {
 }
 
 /// A scene of one mesh with one diffuse material, lights, and a camera.
-inline Scene make_scene(TriangleMesh mesh, Rgb albedo, std::vector<std::shared_ptr<const Light>> lights,
-                        CameraParams cam, int width, int height) {
+inline Scene make_scene(TriangleMesh mesh, Rgb albedo,
+                        std::vector<std::shared_ptr<const Light>> lights, CameraParams cam,
+                        int width, int height) {
     Scene s;
     s.geometry = std::make_unique<EmbreeScene>(std::move(mesh));
     s.materials.push_back(std::make_unique<DiffuseMaterial>(albedo));

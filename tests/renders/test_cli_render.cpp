@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 namespace {
 
 using blanch::testing::CliResult;
-CliResult run(const std::string& args) { return blanch::testing::run_blanch(args); }
+CliResult run(const std::string& args) {
+    return blanch::testing::run_blanch(args);
+}
 
 fs::path scratch() {
     fs::path d = fs::temp_directory_path() / "blanch_cli_render";
@@ -23,11 +25,15 @@ fs::path scratch() {
     return d;
 }
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write(const fs::path& p, const std::string& text) {
+    std::ofstream(p) << text;
+}
 
 std::string job_with(const std::string& extra, const std::string& scene = "") {
-    std::string s = scene.empty() ? std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb" : scene;
-    return "{\"scene\": \"" + s + "\", \"render\": {\"width\": 16, \"height\": 16, \"spp\": 1}" + extra + "}";
+    std::string s =
+        scene.empty() ? std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb" : scene;
+    return "{\"scene\": \"" + s + "\", \"render\": {\"width\": 16, \"height\": 16, \"spp\": 1}" +
+           extra + "}";
 }
 
 }  // namespace
@@ -41,7 +47,9 @@ TEST(CliRender, DefaultJobWritesExrWithAovsAndPng) {
     EXPECT_EQ(img.height, 32);
     std::vector<std::string> want = {"R", "G", "B", "A", "albedo.R", "N.X", "Z"};
     for (auto& w : want)
-        EXPECT_NE(std::find(img.channel_names.begin(), img.channel_names.end(), w), img.channel_names.end()) << w;
+        EXPECT_NE(std::find(img.channel_names.begin(), img.channel_names.end(), w),
+                  img.channel_names.end())
+            << w;
     EXPECT_TRUE(fs::exists(scratch() / "default.png"));
     double sum = 0;
     for (float v : img.pixels) {
@@ -82,7 +90,8 @@ TEST(CliRender, BadInputExitsTwoNamingTheFile) {
     // Zero resolution.
     EXPECT_EQ(run("render -q --res 0x10").code, 2);
     // Truncated .glb.
-    std::ifstream in(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb", std::ios::binary);
+    std::ifstream in(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb",
+                     std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(d / "cut.glb", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
     write(d / "cut.json", job_with("", (d / "cut.glb").string()));
@@ -90,7 +99,10 @@ TEST(CliRender, BadInputExitsTwoNamingTheFile) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("cut.glb"), std::string::npos) << r.err;
     // Missing texture.
-    write(d / "tex.json", job_with(", \"materials\": {\"default\": {\"type\": \"diffuse\", \"texture\": \"nope.png\"}}"));
+    write(
+        d / "tex.json",
+        job_with(
+            ", \"materials\": {\"default\": {\"type\": \"diffuse\", \"texture\": \"nope.png\"}}"));
     r = run("render -q " + (d / "tex.json").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("nope.png"), std::string::npos) << r.err;

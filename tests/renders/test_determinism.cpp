@@ -14,7 +14,8 @@ static Image render_with(int threads, uint32_t seed) {
     cam.from = Vec3(0.3f, 0.5f, 3);
     cam.fov_deg = 40;
     Scene s = make_scene(icosphere({0, 0, 0}, 1, 3), Rgb(0.7f),
-                         {std::make_shared<RectLight>(Vec3(1, 2, 1), Vec3(-0.4f, -1, -0.4f), Vec2(0.5f, 0.5f), Rgb(20)),
+                         {std::make_shared<RectLight>(Vec3(1, 2, 1), Vec3(-0.4f, -1, -0.4f),
+                                                      Vec2(0.5f, 0.5f), Rgb(20)),
                           std::make_shared<EnvironmentLight>(Rgb(0.1f))},
                          cam, 40, 28);
     RenderSettings rs;

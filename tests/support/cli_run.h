@@ -17,8 +17,10 @@ struct CliResult {
 /// Runs `blanch <args>` (args are passed to the shell as written), stdout discarded.
 inline CliResult run_blanch(const std::string& args) {
     namespace fs = std::filesystem;
-    fs::path errf = fs::temp_directory_path() / ("blanch_cli_stderr_" + std::to_string(::getpid()) + ".txt");
-    std::string cmd = std::string(BLANCH_BINARY) + " " + args + " 2>" + errf.string() + " >/dev/null";
+    fs::path errf =
+        fs::temp_directory_path() / ("blanch_cli_stderr_" + std::to_string(::getpid()) + ".txt");
+    std::string cmd =
+        std::string(BLANCH_BINARY) + " " + args + " 2>" + errf.string() + " >/dev/null";
     int status = std::system(cmd.c_str());
     std::ifstream f(errf);
     std::string err((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
