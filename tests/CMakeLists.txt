@@ -24,3 +24,21 @@ if(TARGET blanch_sim)
   add_dependencies(test_sim blanch)
   gtest_discover_tests(test_sim WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endif()
+
+# The tree stays clang-formatted (.clang-format; Debian 12's clang-format 14, which build.sh
+# installs): a file that drifted fails this test with the lines to change.
+find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE FORMATTED_SOURCES CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/core/*.h ${CMAKE_SOURCE_DIR}/core/*.cpp
+    ${CMAKE_SOURCE_DIR}/bsdf/*.h ${CMAKE_SOURCE_DIR}/bsdf/*.cpp
+    ${CMAKE_SOURCE_DIR}/fitting/*.h ${CMAKE_SOURCE_DIR}/fitting/*.cpp
+    ${CMAKE_SOURCE_DIR}/scenes/*.h ${CMAKE_SOURCE_DIR}/scenes/*.cpp
+    ${CMAKE_SOURCE_DIR}/renders/*.h ${CMAKE_SOURCE_DIR}/renders/*.cpp
+    ${CMAKE_SOURCE_DIR}/sim/*.h ${CMAKE_SOURCE_DIR}/sim/*.cpp
+    ${CMAKE_SOURCE_DIR}/cli/*.h ${CMAKE_SOURCE_DIR}/cli/*.cpp
+    ${CMAKE_SOURCE_DIR}/tests/*.h ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_test(NAME clang_format
+    COMMAND ${CLANG_FORMAT} --dry-run --Werror ${FORMATTED_SOURCES}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()
