@@ -24,7 +24,13 @@ int cmd_turntable(const Args& args) {
     p.option("--frames", "A-B", "render only frames A to B (inclusive, from 1)", &t.frames);
     p.option("--fps", "FPS", "frame rate of the MP4 (default 12)", &t.fps);
     p.flag("--dry-run", "print the frames and which are finished; render nothing", &t.dry_run);
+    std::string lights = "orbit";
+    p.option("--lights", "MODE",
+             "orbit (default): the lights travel with the camera; fixed: they stay put", &lights);
     if (!p.parse(args)) return 0;
+    if (lights != "orbit" && lights != "fixed")
+        throw UsageError("--lights must be orbit or fixed, not '" + lights + "'");
+    t.lights_orbit = lights == "orbit";
     if (o.output.empty()) throw UsageError("-o DIR is required");
     t.dir = o.output;
     o.output.clear();

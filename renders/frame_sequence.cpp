@@ -17,9 +17,31 @@
 #include "core/contact_sheet.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/moved_light.h"
 #include "scenes/trace_sampling.h"
 
 namespace blanch {
+
+// The rigid motion taking camera a's eye and orientation (right, up, forward) to camera b's.
+static RigidMotion camera_motion(const CameraParams& a, const CameraParams& b) {
+    auto basis = [](const CameraParams& c, Vec3 axes[3]) {
+        Vec3 f = normalize(c.at - c.from), r = normalize(cross(f, c.up));
+        axes[0] = r;
+        axes[1] = cross(r, f);
+        axes[2] = f;
+    };
+    Vec3 ea[3], eb[3];
+    basis(a, ea);
+    basis(b, eb);
+    Mat4 m;  // R = Σ_k eb_k ea_kᵀ
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) {
+            float v = 0;
+            for (int k = 0; k < 3; ++k) v += eb[k][row] * ea[k][col];
+            m(row, col) = v;
+        }
+    return RigidMotion{Quat::from_rotation_matrix(m), a.from, b.from};
+}
 
 namespace fs = std::filesystem;
 
@@ -178,6 +200,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
     fs::create_directories(o.dir);
     std::optional<Scene> scene;
     CameraParams job_camera;
+    std::vector<std::shared_ptr<const Light>> job_lights;
     Pose scene_pose;
     FingerForces scene_forces{};
     for (int n = o.range.first; n <= o.range.last; ++n) {
@@ -193,6 +216,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
         if (!scene || !same_pose(scene_pose, f.pose)) {
             scene.emplace(build_scene(jf, asset, f.pose));
             job_camera = scene->camera.params();
+            job_lights = scene->lights;
             scene_pose = f.pose;
             scene_forces = f.forces_n;
             ++report.scene_builds;
@@ -200,7 +224,13 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
             scene->materials = create_scene_materials(jf, asset);
             scene_forces = f.forces_n;
         }
-        scene->camera = Camera(f.camera ? f.camera(job_camera) : job_camera, w, h);
+        const CameraParams cam = f.camera ? f.camera(job_camera) : job_camera;
+        scene->camera = Camera(cam, w, h);
+        scene->lights = job_lights;
+        if (f.lights_follow_camera) {
+            const RigidMotion m = camera_motion(job_camera, cam);
+            for (auto& light : scene->lights) light = std::make_shared<MovedLight>(light, m);
+        }
         RenderOptions ro = o.render;
         ro.label = frame_stem(n);
         RenderResult r = render_image(*scene, jf.render, ro);

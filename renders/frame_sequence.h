@@ -44,6 +44,9 @@ struct SequenceFrame {
     /// The camera of this frame from the scene's own (the job's) camera; none: unchanged.
     std::function<CameraParams(const CameraParams&)> camera;
     std::string caption;  // a short description (time, forces, angle) for sheets and lists
+    /// Move the scene's lights with the camera: the rigid motion that takes the job camera's
+    /// eye and orientation to this frame's is applied to every light (core/moved_light.h).
+    bool lights_follow_camera = false;
 };
 
 struct SequenceOptions {

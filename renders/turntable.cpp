@@ -32,6 +32,7 @@ SequenceReport render_turntable(const Job& job, const TurntableOptions& o, std::
             return orbit_camera(base, n, count);
         };
         f.caption = caption;
+        f.lights_follow_camera = o.lights_orbit;
         frames.push_back(std::move(f));
     }
     SequenceOptions so;

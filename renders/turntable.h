@@ -1,9 +1,11 @@
 // `blanch turntable`: the camera orbits the hand a full circle at the job's fixed forces
 // (issue 5). Frame k of N (1-based) looks from the job camera's eye rotated by
 // 360 deg * (k - 1) / N about the camera's up axis through its target; up, field of view and
-// lens stay the job's. The lights stay where the job puts them (a studio with a moving
-// camera), so the far side of the hand is lit only by the environment. Frames follow the
-// resume and range rules of renders/frame_sequence.h; the geometry is built once.
+// lens stay the job's. By default the lights orbit with the camera, so every frame is lit as
+// the first one is, as when the hand turns on a turntable under fixed studio lights;
+// `lights_orbit = false` leaves them where the job puts them (a camera walking round a lit
+// hand: the far side is lit only by the environment). Frames follow the resume and range
+// rules of renders/frame_sequence.h; the geometry is built once.
 #pragma once
 #include <iosfwd>
 #include <string>
@@ -19,6 +21,7 @@ struct TurntableOptions {
     std::string frames;  // "A-B", "A", or "" for all
     double fps = 12;     // for the MP4
     bool dry_run = false;
+    bool lights_orbit = true;  // lights travel with the camera
     RenderOptions render;
 };
 

@@ -5,6 +5,7 @@
 
 #include "core/environment_light.h"
 #include "core/hash.h"
+#include "core/moved_light.h"
 #include "core/rect_light.h"
 #include "core/sampling.h"
 #include "core/sphere_light.h"
@@ -123,4 +124,97 @@ TEST(Lights, RectLightIrradianceAgreesBetweenEstimators) {
     double x = 0.5, q = x / std::sqrt(1 + x * x);
     double analytic = 4 * 2.0 / 2 * (2 * q * std::atan(q));
     EXPECT_NEAR(by_light.mean(), analytic, 4 * by_light.stderr_());
+}
+
+// A light moved rigidly answers every query as the same light built at the moved pose: a
+// sphere light moved by a rotation about a pivot, against one constructed there; pdfs, hits
+// and radiance agree for random receivers and directions, and the moved light's samples hit
+// the light built there with the pdf it reports.
+TEST(MovedLight, EqualsTheLightBuiltAtTheMovedPose) {
+    const Quat r = Quat::from_axis_angle(Vec3(0.3f, 1.0f, -0.2f), 2.1f);
+    const RigidMotion m{r, Vec3(0.1f, 0.2f, -0.3f), Vec3(-0.5f, 0.4f, 0.2f)};
+    const Vec3 c(1.0f, 2.0f, 0.5f);
+    auto sphere = std::make_shared<SphereLight>(c, 0.3f, Rgb(1, 2, 3));
+    SphereLight there(m.apply(c), 0.3f, Rgb(1, 2, 3));
+    const MovedLight moved(sphere, m);
+    Pcg32 rng(17);
+    int hits = 0, both = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Vec3 p = m.apply(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float()));
+        auto s = moved.sample(p, Vec2(rng.next_float(), rng.next_float()));
+        ASSERT_TRUE(s.has_value());
+        float t;
+        Rgb L;
+        ASSERT_TRUE(there.intersect(Ray{p, s->wi}, &t, &L)) << i;
+        ++hits;
+        EXPECT_NEAR(t, s->dist, 1e-3f * s->dist);
+        EXPECT_NEAR(there.pdf(p, s->wi), s->pdf, 2e-3f * s->pdf);
+        EXPECT_EQ(L, s->radiance);
+        Vec3 w = normalize(m.apply(c) - p +
+                           0.3f * sample_uniform_sphere({rng.next_float(), rng.next_float()}));
+        EXPECT_NEAR(moved.pdf(p, w), there.pdf(p, w), 2e-3f * there.pdf(p, w) + 1e-6f);
+        float t1 = 0, t2 = 0;
+        Rgb L1, L2;
+        bool h1 = moved.intersect(Ray{p, w}, &t1, &L1), h2 = there.intersect(Ray{p, w}, &t2, &L2);
+        if (h1 && h2) {
+            ++both;
+            EXPECT_NEAR(t1, t2, 1e-3f * t2);
+        }
+    }
+    EXPECT_EQ(hits, 2000);
+    EXPECT_GT(both, 500);
+    EXPECT_NEAR(moved.power(Vec3(0.0f), 1), there.power(Vec3(0.0f), 1), 1e-4f);
+}
+
+// A moved one-sided rect light: sampling, pdf and hits at the moved receiver are the
+// original's at the original receiver, with directions rotated; its back still does not emit.
+TEST(MovedLight, MovesARectLightWithItsFacing) {
+    const Quat r = Quat::from_axis_angle(Vec3(1.0f, 0.2f, 0.4f), -1.3f);
+    const RigidMotion m{r, Vec3(0.0f, 0.5f, 0.0f), Vec3(2.0f, -1.0f, 0.5f)};
+    auto rect =
+        std::make_shared<RectLight>(Vec3(0, 1, 0), Vec3(0, -1, 0), Vec2(0.5f, 0.2f), Rgb(4.0f));
+    const MovedLight moved(rect, m);
+    Pcg32 rng(5);
+    int samples = 0;
+    for (int i = 0; i < 1000; ++i) {
+        Vec3 p(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f);
+        Vec2 u(rng.next_float(), rng.next_float());
+        auto a = rect->sample(p, u), b = moved.sample(m.apply(p), u);
+        ASSERT_EQ(a.has_value(), b.has_value());
+        if (!a) continue;
+        ++samples;
+        EXPECT_NEAR(length(b->wi - r.rotate(a->wi)), 0.0f, 1e-5f);
+        EXPECT_NEAR(b->pdf, a->pdf, 1e-4f * a->pdf);
+        EXPECT_NEAR(moved.pdf(m.apply(p), b->wi), a->pdf, 1e-3f * a->pdf);
+        float t;
+        Rgb L;
+        EXPECT_TRUE(moved.intersect(Ray{m.apply(p), b->wi}, &t, &L));
+        // From the far side (above the light, looking down through it) nothing is emitted.
+        Vec3 above = m.apply(Vec3(p.x, 2.0f, p.z));
+        EXPECT_FALSE(moved.intersect(Ray{above, r.rotate(Vec3(0, -1, 0))}, &t, &L));
+    }
+    EXPECT_GT(samples, 900);
+}
+
+// An environment map moved by a rotation: the radiance from direction d is the original's from
+// r⁻¹ d, and the sampled directions come rotated with unchanged pdfs.
+TEST(MovedLight, RotatesAnEnvironmentMap) {
+    auto map = std::make_shared<Image>(16, 8, 3);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 16; ++x) map->set_rgb(x, y, Rgb(float(x), float(y), 1.0f));
+    auto env = std::make_shared<EnvironmentLight>(map, Rgb(1.0f));
+    const Quat r = Quat::from_axis_angle(Vec3(0, 1, 0), 0.7f);
+    const MovedLight moved(env, RigidMotion{r, Vec3(0.0f), Vec3(0.0f)});
+    EXPECT_TRUE(moved.is_infinite());
+    Pcg32 rng(3);
+    for (int i = 0; i < 200; ++i) {
+        Vec3 d = sample_uniform_sphere({rng.next_float(), rng.next_float()});
+        EXPECT_EQ(moved.environment(r.rotate(d)), env->environment(d));
+        Vec2 u(rng.next_float(), rng.next_float());
+        auto a = moved.sample(Vec3(0.0f), u), b = env->sample(Vec3(0.0f), u);
+        ASSERT_EQ(a.has_value(), b.has_value());
+        if (!a) continue;
+        EXPECT_NEAR(length(a->wi - r.rotate(b->wi)), 0.0f, 1e-5f);
+        EXPECT_FLOAT_EQ(a->pdf, b->pdf);
+    }
 }

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/point_light.h"
 #include "core/skinning.h"
 #include "renders/trace_render.h"
 #include "renders/turntable.h"
@@ -275,4 +276,58 @@ TEST(Turntable, OrbitsAboutTheUpAxisAndResumes) {
     EXPECT_EQ(r.skipped, (std::vector<int>{2, 3}));
     EXPECT_EQ(r.finished, 4);
     EXPECT_TRUE(fs::exists(dir / "sheet.png"));
+}
+
+// With the lights orbiting (the default), a turntable frame is the render of the job with the
+// camera AND the light moved by the orbit: here a point light, moved by hand for the check.
+// With the lights fixed it is not. Frame 1 is the same either way.
+TEST(Turntable, LightsOrbitWithTheCameraByDefault) {
+    EXPECT_TRUE(TurntableOptions{}.lights_orbit);
+    Job job = tiny_job();
+    job.render.width = 40;
+    job.render.height = 30;
+    job.render.spp = 4;
+    ASSERT_TRUE(job.camera.has_value());
+    const Vec3 light_at(0.3f, 0.1f, -0.3f);
+    job.lights = {std::make_shared<PointLight>(light_at, Rgb(0.05f))};
+    job.has_lights_key = true;
+    auto frames = [&](bool orbit) {
+        fs::path dir = scratch(orbit ? "turntable_orbit" : "turntable_fixed");
+        TurntableOptions o;
+        o.dir = dir.string();
+        o.count = 3;
+        o.frames = "1-2";
+        o.lights_orbit = orbit;
+        o.render.quiet = true;
+        std::ostringstream out;
+        render_turntable(job, o, out);
+        return std::make_pair(frame(dir, 1), frame(dir, 2));
+    };
+    auto [orbit1, orbit2] = frames(true);
+    auto [fixed1, fixed2] = frames(false);
+    // The same frame rendered directly: orbit camera, light rotated with it about the target.
+    Job moved = job;
+    moved.camera = orbit_camera(*job.camera, 2, 3);
+    Quat r = Quat::from_axis_angle(job.camera->up, 2 * kPi / 3);
+    moved.lights = {std::make_shared<PointLight>(
+        job.camera->at + r.rotate(light_at - job.camera->at), Rgb(0.05f))};
+    RenderOptions ro;
+    ro.quiet = true;
+    Scene scene = build_scene(moved, load_scene_asset(moved));
+    Image direct = render_image(scene, moved.render, ro).film;
+    auto diff = [](const Image& a, const Image& b) {  // mean |a − b| over beauty, over mean
+        double d = 0, m = 0;
+        for (int p = 0; p < a.width * a.height; ++p)
+            for (int c = 0; c < 3; ++c) {
+                d +=
+                    std::abs(a.at(p % a.width, p / a.width, c) - b.at(p % b.width, p / b.width, c));
+                m += std::abs(b.at(p % b.width, p / b.width, c));
+            }
+        return d / m;
+    };
+    std::printf("  frame 2 against the direct render: orbit %.2e, fixed %.2e\n",
+                diff(orbit2, direct), diff(fixed2, direct));
+    EXPECT_LT(diff(orbit2, direct), 1e-3);
+    EXPECT_GT(diff(fixed2, direct), 0.1);
+    EXPECT_LT(diff(orbit1, fixed1), 1e-5);
 }
