@@ -1,10 +1,15 @@
 // The same job and seed give bit-identical films whatever the thread count; another seed
-// gives another image.
+// gives another image. Also through the binary on the default skin job in subsurface mode,
+// whose random walks draw from per-sample generators.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "analytic_scenes.h"
+#include "core/image.h"
 #include "core/rect_light.h"
 #include "renders/render_image.h"
+#include "support/cli_run.h"
 
 using namespace blanch;
 using namespace blanch::testing;
@@ -38,4 +43,21 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalFilms) {
 TEST(Determinism, SeedChangesTheNoise) {
     Image a = render_with(2, 3), b = render_with(2, 4);
     EXPECT_NE(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)));
+}
+
+TEST(Determinism, SubsurfaceSkinIsBitIdenticalForAnyThreadCount) {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / "blanch_determinism";
+    fs::create_directories(dir);
+    Image films[2];
+    for (int threads = 1; threads <= 2; ++threads) {
+        fs::path out = dir / ("sss_" + std::to_string(threads) + ".exr");
+        auto r = run_blanch("render -q --mode subsurface --res 40x30 --spp 4 --threads " +
+                            std::to_string(threads) + " -o " + out.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        films[threads - 1] = read_image(out.string(), false);
+    }
+    ASSERT_EQ(films[0].pixels.size(), films[1].pixels.size());
+    EXPECT_EQ(0, std::memcmp(films[0].pixels.data(), films[1].pixels.data(),
+                             films[0].pixels.size() * sizeof(float)));
 }
