@@ -27,8 +27,18 @@ endif()
 
 # The tree stays clang-formatted (.clang-format; Debian 12's clang-format 14, which build.sh
 # installs): a file that drifted fails this test with the lines to change.
-find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
+# Other major versions format some constructs differently, so the test runs only with 14.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
+set(CHECK_FORMAT OFF)
 if(CLANG_FORMAT)
+  execute_process(COMMAND ${CLANG_FORMAT} --version OUTPUT_VARIABLE CLANG_FORMAT_VERSION)
+  if(CLANG_FORMAT_VERSION MATCHES "version 14\\.")
+    set(CHECK_FORMAT ON)
+  else()
+    message(STATUS "clang_format test skipped: ${CLANG_FORMAT} is not version 14")
+  endif()
+endif()
+if(CHECK_FORMAT)
   file(GLOB_RECURSE FORMATTED_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/core/*.h ${CMAKE_SOURCE_DIR}/core/*.cpp
     ${CMAKE_SOURCE_DIR}/bsdf/*.h ${CMAKE_SOURCE_DIR}/bsdf/*.cpp
