@@ -6,9 +6,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <mutex>
 #include <variant>
 #include <vector>
@@ -18,6 +16,7 @@
 #include "core/frame.h"
 #include "core/hash.h"
 #include "core/sampling.h"
+#include "core/standard_error.h"
 
 namespace blanch {
 
@@ -114,12 +113,7 @@ WalkRates measure_walks(const Scene& scene, uint64_t count, int threads) {
 }
 
 Rgb WalkRates::weight_error() const {
-    if (walks < 2) return Rgb(0.0f);
-    Rgb m = mean_weight(), out;
-    for (int c = 0; c < 3; ++c)
-        out[c] =
-            std::sqrt(std::max(0.0f, weight_sq_sum[c] / float(walks) - m[c] * m[c]) / float(walks));
-    return out;
+    return standard_error(weight_sum, weight_sq_sum, float(walks));
 }
 
 double WalkRates::inefficiency() const {

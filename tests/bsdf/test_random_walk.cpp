@@ -13,6 +13,7 @@
 #include "bsdf/random_walk.h"
 #include "core/frame.h"
 #include "core/sampling.h"
+#include "core/standard_error.h"
 
 using namespace blanch;
 
@@ -121,19 +122,9 @@ struct Tally {
     int n = 0;
     Rgb mean_reflected() const { return reflected / float(n); }
     /// Standard error of mean_reflected, per channel.
-    Rgb reflected_sd() const {
-        Rgb m = mean_reflected();
-        return {std::sqrt(std::max(0.0f, reflected2.x / n - m.x * m.x) / n),
-                std::sqrt(std::max(0.0f, reflected2.y / n - m.y * m.y) / n),
-                std::sqrt(std::max(0.0f, reflected2.z / n - m.z * m.z) / n)};
-    }
+    Rgb reflected_sd() const { return standard_error(reflected, reflected2, float(n)); }
     Rgb mean_transmitted() const { return transmitted / float(n); }
-    Rgb transmitted_sd() const {
-        Rgb m = mean_transmitted();
-        return {std::sqrt(std::max(0.0f, transmitted2.x / n - m.x * m.x) / n),
-                std::sqrt(std::max(0.0f, transmitted2.y / n - m.y * m.y) / n),
-                std::sqrt(std::max(0.0f, transmitted2.z / n - m.z * m.z) / n)};
-    }
+    Rgb transmitted_sd() const { return standard_error(transmitted, transmitted2, float(n)); }
 };
 
 // n walks entering at `entry` on the face with outward normal `n_face`; `dir` draws the

@@ -331,3 +331,15 @@ TEST(Turntable, LightsOrbitWithTheCameraByDefault) {
     EXPECT_GT(diff(fixed2, direct), 0.1);
     EXPECT_LT(diff(orbit1, fixed1), 1e-5);
 }
+
+TEST(Turntable, UnknownLightsModeExitsTwo) {
+    fs::path dir = scratch("turntable_bad_lights");
+    auto r = blanch::testing::run_blanch(
+        "turntable -q --res 8x8 --spp 1 --count 2 --lights "
+        "sideways -o " +
+        (dir / "out").string());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--lights must be orbit or fixed, not 'sideways'"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "frame_0001.exr"));
+}
