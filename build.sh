@@ -11,7 +11,7 @@ cd "$(dirname "$0")"
 PACKAGES=(cmake ninja-build g++ pkg-config
   libembree-dev libopenimageio-dev libopenexr-dev libosd-dev libtinygltf-dev libtbb-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libmujoco-dev libqhull-dev libdeflate-dev
-  clang-format)
+  libcairo2-dev fonts-dejavu-core clang-format)
 
 setup() {
   local missing=()

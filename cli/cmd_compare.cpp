@@ -107,9 +107,9 @@ int cmd_compare(const Args& args) {
                          {"rmse_naive_subsurface", r.overall.rmse_naive_subsurface}});
     }
     plot.series = {naive, shader};
-    write_plot_png((std::filesystem::path(dir) / "error_vs_force.png").string(), plot);
+    write_plot((std::filesystem::path(dir) / "error_vs_force.png").string(), plot);
     write_text_file((std::filesystem::path(dir) / "sweep.json").string(), sweep.dump(2) + "\n");
-    std::cerr << "wrote " << dir << "/force_*/ and error_vs_force.png, sweep.json\n";
+    std::cerr << "wrote " << dir << "/force_*/ and error_vs_force.{png,svg}, sweep.json\n";
     return 0;
 }
 

@@ -2,7 +2,7 @@
 // a kGap margin around and between cells; every cell is tile_width wide; a row is as tall as
 // its tallest tile plus, when any tile has a caption, one caption line. Columns are at most
 // the number of tiles, so a short sequence gives a narrow sheet. Captions too long for the
-// tile are cut with "..".
+// tile are cut with "…". Captions are set in DejaVu Sans (core/text.h).
 #include "core/contact_sheet.h"
 
 #include <algorithm>
@@ -23,13 +23,6 @@ int scaled_height(const Image& img, int tile_width) {
     return std::max(1, int(std::lround(double(img.height) * tile_width / img.width)));
 }
 
-std::string fit_caption(const std::string& caption, int width) {
-    if (text_width(caption) <= width) return caption;
-    std::string s = caption;
-    while (!s.empty() && text_width(s + "..") > width) s.pop_back();
-    return s.empty() ? s : s + "..";
-}
-
 }  // namespace
 
 Image make_contact_sheet(const std::vector<SheetTile>& tiles, int columns, int tile_width) {
@@ -38,7 +31,8 @@ Image make_contact_sheet(const std::vector<SheetTile>& tiles, int columns, int t
     const int cols = std::clamp(columns, 1, n), rows = (n + cols - 1) / cols;
     bool captions = std::any_of(tiles.begin(), tiles.end(),
                                 [](const SheetTile& t) { return !t.caption.empty(); });
-    const int caption_h = captions ? kCaptionGap + text_height() : 0;
+    const int caption_h =
+        captions ? kCaptionGap + int(std::ceil(measure_text("Ag", kCaptionFontPx).height())) : 0;
 
     std::vector<int> row_h(rows, 0);
     for (int i = 0; i < n; ++i)
@@ -68,9 +62,10 @@ Image make_contact_sheet(const std::vector<SheetTile>& tiles, int columns, int t
                     }
             }
             if (!tile.caption.empty()) {
-                std::string text = fit_caption(tile.caption, tile_width);
-                draw_text(sheet, x0 + (tile_width - text_width(text)) / 2,
-                          y0 + row_h[r] + kCaptionGap, text, kCaption);
+                std::string text = elide_text(tile.caption, tile_width - 2, kCaptionFontPx);
+                double w = measure_text(text, kCaptionFontPx).width;
+                draw_text(sheet, x0 + std::max(0.0, (tile_width - w) / 2),
+                          y0 + row_h[r] + kCaptionGap, text, kCaption, kCaptionFontPx);
             }
         }
         y0 += row_h[r] + caption_h + kGap;

@@ -8,6 +8,9 @@
 
 namespace blanch {
 
+/// Caption font size (pixels, DejaVu Sans).
+inline constexpr double kCaptionFontPx = 12;
+
 struct SheetTile {
     Image image;          // display-referred sRGB values in [0, 1], >= 3 channels (extra ignored)
     std::string caption;  // drawn under the tile; may be empty

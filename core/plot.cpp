@@ -1,17 +1,21 @@
-// Line and scatter plots rasterised directly into an Image, for reports. Layout: title on
-// top, the y-axis label horizontal above the plot area, tick labels left of and below it,
-// the x-axis label under those. Series are drawn anti-aliased: each series first collects
-// per-pixel coverage (max over its segments and markers, from the distance to the shape),
-// then is composited once, so joints of a polyline do not darken. The legend goes in the
-// corner of the plot area that hides the least ink.
+// Line and scatter plots drawn with Cairo. Layout: the title on top (shrunk, then wrapped, to
+// fit the width), the y-axis label horizontal above the plot area, tick labels left of and
+// below it, the x-axis label under those. An axis whose labels need a power of ten shows it
+// once, after the axis label ("×10⁻³"). Sizes grow with the plot (800x500 is the unit), so
+// 1600x1000 looks like 800x500 at twice the resolution. The legend goes in the corner of the
+// plot area that hides the least ink, measured on a coverage mask of the series. The same
+// drawing code makes the PNG (an image surface) and the SVG (an SVG surface).
 #include "core/plot.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+#include "core/cairo_canvas.h"
 #include "core/plot_ticks.h"
 #include "core/text.h"
 
@@ -28,11 +32,11 @@ double nice_step(double range, int target) {
     return nice * mag;
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
+std::vector<double> ticks_with_step(double lo, double hi, double step) {
     std::vector<double> ticks;
-    double step = nice_step(hi - lo, target);
+    if (!(hi > lo) || !(step > 0) || !std::isfinite(step)) return ticks;
     // Beyond ~1e15 steps from zero, tick values are no longer distinct doubles.
-    if (step <= 0 || std::abs(lo / step) > 1e15 || std::abs(hi / step) > 1e15) return ticks;
+    if (std::abs(lo / step) > 1e15 || std::abs(hi / step) > 1e15) return ticks;
     double eps = 1e-9;
     long long first = (long long)std::ceil(lo / step - eps);
     long long last = (long long)std::floor(hi / step + eps);
@@ -43,33 +47,62 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     return ticks;
 }
 
-std::string format_tick(double v, double step) {
-    if (!std::isfinite(v)) return "?";
-    if (!(step > 0) || !std::isfinite(step)) step = std::abs(v) > 0 ? std::abs(v) : 1;
-    if (std::abs(v) < step * 1e-6) return "0";
-    int step_exp = int(std::floor(std::log10(step) + 1e-9));
-    char buf[64];
-    if (step_exp >= -2 && std::abs(v) < 1e5) {
-        std::snprintf(buf, sizeof buf, "%.*f", std::max(0, -step_exp), v);
-        return buf;
-    }
-    int e = int(std::floor(std::log10(std::abs(v))));
-    int decimals = std::clamp(e - step_exp, 0, 6);
-    double m = v / std::pow(10.0, e);
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, m);
-    if (std::abs(std::atof(buf)) >= 10) {  // rounding carried into a new digit
-        ++e;
-        std::snprintf(buf, sizeof buf, "%.*f", std::max(0, decimals - 1), m / 10);
-    }
-    std::string s = buf;
-    if (s.find('.') != std::string::npos) {
-        s.erase(s.find_last_not_of('0') + 1);
-        if (s.back() == '.') s.pop_back();
-    }
-    return s + "e" + std::to_string(e);
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+    return ticks_with_step(lo, hi, nice_step(hi - lo, target));
 }
 
-// ---- rasterising ----------------------------------------------------------------------
+std::vector<std::string> tick_labels(const std::vector<double>& values, double step,
+                                     int* exponent) {
+    std::vector<std::string> labels;
+    double vmax = 0;
+    for (double v : values)
+        if (std::isfinite(v)) vmax = std::max(vmax, std::abs(v));
+    if (!(step > 0) || !std::isfinite(step)) step = vmax > 0 ? vmax : 1;
+    const int step_exp = int(std::floor(std::log10(step) + 1e-9));
+    // Fixed point while it stays short; else mantissas times one power of ten, the largest
+    // tick's, with as many decimals as the step needs at that scale.
+    int e = 0;
+    if (step_exp < -3 || vmax >= 1e5)
+        e = vmax > 0 ? int(std::floor(std::log10(vmax) + 1e-9)) : step_exp;
+    const int decimals = std::clamp(e - step_exp, 0, 12);
+    const double scale = std::pow(10.0, -e);
+    char buf[64];
+    for (double v : values) {
+        if (!std::isfinite(v)) {
+            labels.push_back("?");
+            continue;
+        }
+        if (std::abs(v) < step * 1e-6) v = 0;
+        std::snprintf(buf, sizeof buf, "%.*f", decimals, v * scale);
+        std::string s = buf;
+        if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
+        labels.push_back(s);
+    }
+    if (exponent) *exponent = e;
+    return labels;
+}
+
+AxisTicks axis_ticks(double lo, double hi, int target, bool integer) {
+    AxisTicks t;
+    t.step = nice_step(hi - lo, target);
+    if (integer) t.step = std::max(1.0, std::round(t.step));
+    t.values = ticks_with_step(lo, hi, t.step);
+    t.labels = tick_labels(t.values, t.step, &t.exponent);
+    return t;
+}
+
+std::string multiplier_text(int exponent) {
+    if (exponent == 0) return "";
+    static const char* digits[10] = {"\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
+                                     "\u2075", "\u2076", "\u2077", "\u2078", "\u2079"};
+    std::string s = "\u00d710";
+    if (exponent < 0) s += "\u207b";
+    std::string d = std::to_string(std::abs(exponent));
+    for (char c : d) s += digits[c - '0'];
+    return s;
+}
+
+// ---- drawing ---------------------------------------------------------------------------
 
 namespace {
 
@@ -77,102 +110,6 @@ constexpr Rgb kInk{0.15f, 0.15f, 0.15f};
 constexpr Rgb kFrame{0.35f, 0.35f, 0.35f};
 constexpr Rgb kGrid{0.91f, 0.91f, 0.91f};
 constexpr Rgb kMarker{0.55f, 0.55f, 0.55f};
-constexpr Rgb kWhite{1, 1, 1};
-
-// Sizes of text and strokes: everything grows by an integer factor for large plots, so
-// 1600x1000 looks like 800x500 at twice the resolution.
-struct Sizes {
-    int k;  // text scale
-    float line, marker;
-    explicit Sizes(int w, int h)
-        : k(std::max(1, std::min(w / 800, h / 500))), line(2.0f * k), marker(3.2f * k) {}
-};
-
-struct Rect {
-    int x0, y0, x1, y1;  // inclusive
-    bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
-};
-
-void blend(Image& img, int x, int y, Rgb c, float a) {
-    if (x < 0 || y < 0 || x >= img.width || y >= img.height || a <= 0) return;
-    a = std::min(a, 1.0f);
-    img.set_rgb(x, y, lerp(a, img.rgb(x, y), c));
-}
-
-void fill_rect(Image& img, Rect r, Rgb c) {
-    for (int y = std::max(0, r.y0); y <= std::min(img.height - 1, r.y1); ++y)
-        for (int x = std::max(0, r.x0); x <= std::min(img.width - 1, r.x1); ++x)
-            img.set_rgb(x, y, c);
-}
-
-void outline_rect(Image& img, Rect r, Rgb c) {
-    fill_rect(img, {r.x0, r.y0, r.x1, r.y0}, c);
-    fill_rect(img, {r.x0, r.y1, r.x1, r.y1}, c);
-    fill_rect(img, {r.x0, r.y0, r.x0, r.y1}, c);
-    fill_rect(img, {r.x1, r.y0, r.x1, r.y1}, c);
-}
-
-// Per-pixel coverage of one series over a clip rectangle (pixel centres at integers).
-struct Coverage {
-    Rect clip;
-    int w, h;
-    std::vector<float> a;
-    explicit Coverage(Rect r)
-        : clip(r), w(r.x1 - r.x0 + 1), h(r.y1 - r.y0 + 1), a(size_t(w) * h, 0.0f) {}
-    void put(int x, int y, float c) {
-        if (!clip.contains(x, y) || c <= 0) return;
-        float& v = a[size_t(y - clip.y0) * w + (x - clip.x0)];
-        v = std::max(v, std::min(c, 1.0f));
-    }
-    float get(int x, int y) const { return a[size_t(y - clip.y0) * w + (x - clip.x0)]; }
-};
-
-// Liang-Barsky clip of segment p0-p1 to [x0,x1]x[y0,y1]; false when nothing is left.
-bool clip_segment(double& ax, double& ay, double& bx, double& by, double x0, double y0, double x1,
-                  double y1) {
-    double t0 = 0, t1 = 1, dx = bx - ax, dy = by - ay;
-    const double p[4] = {-dx, dx, -dy, dy}, q[4] = {ax - x0, x1 - ax, ay - y0, y1 - ay};
-    for (int i = 0; i < 4; ++i) {
-        if (p[i] == 0) {
-            if (q[i] < 0) return false;
-            continue;
-        }
-        double t = q[i] / p[i];
-        if (p[i] < 0)
-            t0 = std::max(t0, t);
-        else
-            t1 = std::min(t1, t);
-        if (t0 > t1) return false;
-    }
-    double sx = ax, sy = ay;
-    ax = sx + t0 * dx, ay = sy + t0 * dy, bx = sx + t1 * dx, by = sy + t1 * dy;
-    return true;
-}
-
-// A segment of the given width with round caps: coverage from the distance to the segment.
-void cover_segment(Coverage& cov, double ax, double ay, double bx, double by, float width) {
-    double r = width * 0.5, m = r + 2;
-    if (!clip_segment(ax, ay, bx, by, cov.clip.x0 - m, cov.clip.y0 - m, cov.clip.x1 + m,
-                      cov.clip.y1 + m))
-        return;
-    int x0 = std::max(cov.clip.x0, int(std::floor(std::min(ax, bx) - r - 1)));
-    int x1 = std::min(cov.clip.x1, int(std::ceil(std::max(ax, bx) + r + 1)));
-    int y0 = std::max(cov.clip.y0, int(std::floor(std::min(ay, by) - r - 1)));
-    int y1 = std::min(cov.clip.y1, int(std::ceil(std::max(ay, by) + r + 1)));
-    double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-            double t = len2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0;
-            double ex = x - (ax + t * dx), ey = y - (ay + t * dy);
-            cov.put(x, y, float(r + 0.5 - std::sqrt(ex * ex + ey * ey)));
-        }
-}
-
-void cover_disc(Coverage& cov, double cx, double cy, float radius) {
-    cover_segment(cov, cx, cy, cx, cy, 2 * radius);
-}
-
-// ---- layout ---------------------------------------------------------------------------
 
 struct Range {
     double lo, hi;
@@ -194,31 +131,38 @@ Range axis_range(double lo, double hi, std::optional<double> fixed_lo,
     return r;
 }
 
-struct Ticks {
-    std::vector<double> values;
-    std::vector<std::string> labels;
-    double step = 0;
-    int widest = 0;
+struct Box {
+    double x0, y0, x1, y1;
 };
 
-Ticks make_ticks(Range r, int target, int k) {
-    Ticks t;
-    t.values = nice_ticks(r.lo, r.hi, std::max(1, target));
-    t.step = nice_step(r.hi - r.lo, std::max(1, target));
-    for (double v : t.values) {
-        t.labels.push_back(format_tick(v, t.step));
-        t.widest = std::max(t.widest, text_width(t.labels.back(), k));
-    }
-    return t;
-}
-
-// Maps data to pixel coordinates of the plot area.
+// Maps data to device coordinates of the plot area.
 struct Mapping {
-    Rect area;
+    Box area;
     Range x, y;
     double px(double v) const { return area.x0 + (v - x.lo) / (x.hi - x.lo) * (area.x1 - area.x0); }
     double py(double v) const { return area.y1 - (v - y.lo) / (y.hi - y.lo) * (area.y1 - area.y0); }
 };
+
+// Liang-Barsky clip of segment a-b to the box; false when nothing is left.
+bool clip_segment(double& ax, double& ay, double& bx, double& by, Box c) {
+    double t0 = 0, t1 = 1, dx = bx - ax, dy = by - ay;
+    const double p[4] = {-dx, dx, -dy, dy}, q[4] = {ax - c.x0, c.x1 - ax, ay - c.y0, c.y1 - ay};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0) {
+            if (q[i] < 0) return false;
+            continue;
+        }
+        double t = q[i] / p[i];
+        if (p[i] < 0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
+        if (t0 > t1) return false;
+    }
+    double sx = ax, sy = ay;
+    ax = sx + t0 * dx, ay = sy + t0 * dy, bx = sx + t1 * dx, by = sy + t1 * dy;
+    return std::isfinite(ax) && std::isfinite(ay) && std::isfinite(bx) && std::isfinite(by);
+}
 
 size_t point_count(const PlotSeries& s) {
     return std::min(s.x.size(), s.y.size());
@@ -228,91 +172,179 @@ bool finite_point(const PlotSeries& s, size_t i) {
     return std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
 }
 
-Coverage cover_series(const PlotSeries& s, const Mapping& m, const Sizes& z) {
-    Coverage cov(m.area);
-    size_t n = point_count(s);
-    bool lines = s.style != PlotSeries::Style::Points;
-    bool marks = s.style != PlotSeries::Style::Line;
+struct Sizes {
+    double s, pad, tick_len, line, marker, tick_font, label_font, title_font, title_min;
+    Sizes(int w, int h) {
+        s = std::max(1.0, std::min(w / 800.0, h / 500.0));
+        pad = 10 * s, tick_len = 5 * s, line = 2 * s, marker = 3.2 * s;
+        tick_font = 12 * s, label_font = 13 * s, title_font = 16 * s, title_min = 11 * s;
+    }
+};
+
+// The series' ink (lines and markers), clipped to the plot area; colour set by the caller
+// unless `colour` (then each series in its own colour).
+void draw_series(cairo_t* cr, const PlotSeries& s, const Mapping& m, const Sizes& z, bool colour) {
+    const Box& a = m.area;
+    const Box wide{a.x0 - 20 * z.s, a.y0 - 20 * z.s, a.x1 + 20 * z.s, a.y1 + 20 * z.s};
+    cairo_save(cr);
+    cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
+    cairo_clip(cr);
+    if (colour) set_colour(cr, s.color);
+    cairo_set_line_width(cr, z.line);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    const size_t n = point_count(s);
+    const bool lines = s.style != PlotSeries::Style::Points;
+    const bool marks = s.style != PlotSeries::Style::Line;
+    if (lines) {
+        bool down = false;
+        double lx = 0, ly = 0;
+        for (size_t i = 0; i + 1 < n; ++i) {
+            if (!finite_point(s, i) || !finite_point(s, i + 1)) {
+                down = false;
+                continue;
+            }
+            double ax = m.px(s.x[i]), ay = m.py(s.y[i]);
+            double bx = m.px(s.x[i + 1]), by = m.py(s.y[i + 1]);
+            if (!clip_segment(ax, ay, bx, by, wide)) {
+                down = false;
+                continue;
+            }
+            if (!down || ax != lx || ay != ly) cairo_move_to(cr, ax, ay);
+            cairo_line_to(cr, bx, by);
+            lx = bx, ly = by, down = true;
+        }
+        cairo_stroke(cr);
+    }
     for (size_t i = 0; i < n; ++i) {
         if (!finite_point(s, i)) continue;
-        double x = m.px(s.x[i]), y = m.py(s.y[i]);
         bool next = i + 1 < n && finite_point(s, i + 1);
         bool prev = i > 0 && finite_point(s, i - 1);
-        if (lines && next) cover_segment(cov, x, y, m.px(s.x[i + 1]), m.py(s.y[i + 1]), z.line);
         // An isolated point of a line (NaN on both sides) still shows, as a dot.
-        if (marks || (!next && !prev)) cover_disc(cov, x, y, marks ? z.marker : z.line);
+        if (!marks && (next || prev)) continue;
+        double x = m.px(s.x[i]), y = m.py(s.y[i]);
+        if (!(x >= wide.x0 && x <= wide.x1 && y >= wide.y0 && y <= wide.y1)) continue;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, x, y, marks ? z.marker : z.line, 0, 2 * M_PI);
     }
-    return cov;
+    cairo_fill(cr);
+    cairo_restore(cr);
 }
 
-void composite(Image& img, const Coverage& cov, Rgb color) {
-    for (int y = cov.clip.y0; y <= cov.clip.y1; ++y)
-        for (int x = cov.clip.x0; x <= cov.clip.x1; ++x) blend(img, x, y, color, cov.get(x, y));
+// 1-px lines on pixel centres, so they stay crisp in the PNG.
+double crisp(double v) {
+    return std::floor(v) + 0.5;
 }
 
-void dashed_vline(Image& img, int x, int y0, int y1, int k, Rgb c) {
-    for (int y = y0; y <= y1; ++y)
-        if ((y - y0) % (9 * k) < 5 * k) blend(img, x, y, c, 1);
+void hline(cairo_t* cr, double x0, double x1, double y) {
+    cairo_move_to(cr, x0, crisp(y));
+    cairo_line_to(cr, x1, crisp(y));
 }
 
-// The sample of a series' style drawn in the legend, centred at (x, y), `len` px wide.
-void legend_sample(Image& img, const PlotSeries& s, int x, int y, int len, const Sizes& z) {
-    int r = int(z.marker) + 2;
-    Coverage cov({x - len / 2 - r, y - r, x + len / 2 + r, y + r});
-    if (s.style != PlotSeries::Style::Points)
-        cover_segment(cov, x - len / 2, y, x + len / 2, y, z.line);
-    if (s.style != PlotSeries::Style::Line) cover_disc(cov, x, y, z.marker);
-    composite(img, cov, s.color);
+void vline(cairo_t* cr, double x, double y0, double y1) {
+    cairo_move_to(cr, crisp(x), y0);
+    cairo_line_to(cr, crisp(x), y1);
 }
 
-void draw_legend(Image& img, const PlotSpec& spec, const Rect& area, const std::vector<float>& ink,
-                 const Sizes& z) {
-    std::vector<const PlotSeries*> listed;
-    int text_w = 0;
+struct LegendEntry {
+    const PlotSeries* series = nullptr;
+    const PlotSpan* span = nullptr;
+    std::string text;
+};
+
+void draw_legend(cairo_t* cr, const PlotSpec& spec, const Mapping& m, const Sizes& z) {
+    std::vector<LegendEntry> entries;
+    for (const auto& sp : spec.x_spans)
+        if (!sp.label.empty()) entries.push_back({nullptr, &sp, sp.label});
     for (const auto& s : spec.series)
-        if (!s.label.empty()) {
-            listed.push_back(&s);
-            text_w = std::max(text_w, text_width(s.label, z.k));
-        }
-    if (listed.empty()) return;
-    const int k = z.k, pad = 6 * k, sample = 22 * k, gap = 6 * k, row = 13 * k;
-    int w = pad + sample + gap + text_w + pad, h = pad + int(listed.size()) * row - 5 * k + pad;
-    int inset = 8 * k;
-    // Candidates: top-right, top-left, bottom-right, bottom-left; the least ink wins.
-    Rect best{};
+        if (!s.label.empty()) entries.push_back({&s, nullptr, s.label});
+    if (entries.empty()) return;
+    const Box& a = m.area;
+    const double font = z.label_font * 0.92, pad = 6 * z.s, sample = 22 * z.s, gap = 6 * z.s;
+    const double inset = 8 * z.s;
+    const double max_text = std::max(10.0, (a.x1 - a.x0) - 2 * inset - 2 * pad - sample - gap);
+    double text_w = 0;
+    for (auto& e : entries) {
+        e.text = elide_text(e.text, max_text, font);
+        text_w = std::max(text_w, measure_text(e.text, font).width);
+    }
+    const TextExtent fe = measure_text("Ag", font);
+    const double row = fe.height() + 2 * z.s;
+    const double w = pad + sample + gap + text_w + pad,
+                 h = 2 * pad + entries.size() * row - 2 * z.s;
+
+    // Ink of the series and spans on a coverage mask of the whole plot.
+    const int W = spec.width, H = spec.height;
+    cairo_surface_t* mask = cairo_image_surface_create(CAIRO_FORMAT_A8, W, H);
+    cairo_t* mc = cairo_create(mask);
+    cairo_set_source_rgba(mc, 0, 0, 0, 1);
+    for (const auto& s : spec.series) draw_series(mc, s, m, z, false);
+    cairo_destroy(mc);
+    cairo_surface_flush(mask);
+    const unsigned char* data = cairo_image_surface_get_data(mask);
+    const int stride = cairo_image_surface_get_stride(mask);
+    Box best{};
     double best_ink = std::numeric_limits<double>::infinity();
-    int aw = area.x1 - area.x0 + 1;
-    for (int c = 0; c < 4; ++c) {
-        int x0 = (c % 2 == 0) ? area.x1 - inset - w : area.x0 + inset;
-        int y0 = (c < 2) ? area.y0 + inset : area.y1 - inset - h;
-        Rect r{x0, y0, x0 + w - 1, y0 + h - 1};
+    for (int c = 0; c < 4; ++c) {  // top-right, top-left, bottom-right, bottom-left
+        double x0 = (c % 2 == 0) ? a.x1 - inset - w : a.x0 + inset;
+        double y0 = (c < 2) ? a.y0 + inset : a.y1 - inset - h;
         double sum = 0;
-        for (int y = std::max(r.y0, area.y0); y <= std::min(r.y1, area.y1); ++y)
-            for (int x = std::max(r.x0, area.x0); x <= std::min(r.x1, area.x1); ++x)
-                sum += ink[size_t(y - area.y0) * aw + (x - area.x0)];
-        if (sum < best_ink - 0.5) best_ink = sum, best = r;
+        for (int y = std::max(0, int(y0)); y < std::min(H, int(y0 + h)); ++y)
+            for (int x = std::max(0, int(x0)); x < std::min(W, int(x0 + w)); ++x)
+                sum += data[size_t(y) * stride + x];
+        if (sum < best_ink - 0.5) best_ink = sum, best = {x0, y0, x0 + w, y0 + h};
     }
-    fill_rect(img, best, kWhite);
-    outline_rect(img, best, Rgb(0.7f));
-    for (size_t i = 0; i < listed.size(); ++i) {
-        int cy = best.y0 + pad + int(i) * row + 3 * k;
-        legend_sample(img, *listed[i], best.x0 + pad + sample / 2, cy, sample, z);
-        draw_text(img, best.x0 + pad + sample + gap, cy - 3 * k, listed[i]->label, kInk, k);
+    cairo_surface_destroy(mask);
+
+    cairo_save(cr);
+    cairo_rectangle(cr, crisp(best.x0), crisp(best.y0), std::round(w), std::round(h));
+    set_colour(cr, Rgb(1.0f), 0.92);
+    cairo_fill_preserve(cr);
+    set_colour(cr, Rgb(0.7f));
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+    for (size_t i = 0; i < entries.size(); ++i) {
+        double top = best.y0 + pad + i * row, cy = top + fe.height() / 2;
+        double sx = best.x0 + pad;
+        if (entries[i].span) {
+            set_colour(cr, entries[i].span->color, 0.45);
+            cairo_rectangle(cr, sx, top + 1 * z.s, sample, fe.height() - 2 * z.s);
+            cairo_fill(cr);
+        } else {
+            const PlotSeries& s = *entries[i].series;
+            set_colour(cr, s.color);
+            if (s.style != PlotSeries::Style::Points) {
+                cairo_set_line_width(cr, z.line);
+                cairo_move_to(cr, sx, cy);
+                cairo_line_to(cr, sx + sample, cy);
+                cairo_stroke(cr);
+            }
+            if (s.style != PlotSeries::Style::Line) {
+                cairo_arc(cr, sx + sample / 2, cy, z.marker, 0, 2 * M_PI);
+                cairo_fill(cr);
+            }
+        }
+        set_colour(cr, kInk);
+        show_text(cr, sx + sample + gap, top, entries[i].text, font);
     }
+    cairo_restore(cr);
 }
 
-}  // namespace
+std::string with_multiplier(const std::string& label, int exponent) {
+    if (exponent == 0) return label;
+    return label.empty() ? multiplier_text(exponent) : label + "  " + multiplier_text(exponent);
+}
 
-Image render_plot(const PlotSpec& spec) {
-    if (spec.width <= 0 || spec.height <= 0)
-        throw std::invalid_argument("render_plot: width and height must be positive");
+void draw_plot(cairo_t* cr, const PlotSpec& spec) {
     const int W = spec.width, H = spec.height;
     const Sizes z(W, H);
-    const int k = z.k, pad = 10 * k, tick_len = 5 * k, th = text_height(k), glyph_h = th - k;
-    Image img(W, H, 3);
-    std::fill(img.pixels.begin(), img.pixels.end(), 1.0f);
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, 0, W, H);
+    cairo_clip(cr);
+    set_colour(cr, Rgb(1.0f));
+    cairo_paint(cr);
 
-    // Data extents (finite values only; markers count towards x).
+    // Data extents (finite values only; markers and spans count towards x).
     const double inf = std::numeric_limits<double>::infinity();
     double xlo = inf, xhi = -inf, ylo = inf, yhi = -inf;
     for (const auto& s : spec.series)
@@ -323,80 +355,190 @@ Image render_plot(const PlotSpec& spec) {
             }
     for (double v : spec.x_markers)
         if (std::isfinite(v)) xlo = std::min(xlo, v), xhi = std::max(xhi, v);
-    Range xr = axis_range(xlo, xhi, spec.x_min, spec.x_max);
-    Range yr = axis_range(ylo, yhi, spec.y_min, spec.y_max);
+    for (const auto& sp : spec.x_spans)
+        for (double v : {sp.x0, sp.x1})
+            if (std::isfinite(v)) xlo = std::min(xlo, v), xhi = std::max(xhi, v);
+    const Range xr = axis_range(xlo, xhi, spec.x_min, spec.x_max);
+    const Range yr = axis_range(ylo, yhi, spec.y_min, spec.y_max);
 
     // Vertical layout first: it fixes the plot height, hence the y ticks, whose label width
     // fixes the left margin, hence the plot width and the x ticks.
-    int top = pad;
-    if (!spec.title.empty()) top += text_height(2 * k) + 8 * k;
-    if (!spec.y_label.empty())
-        top += th + 6 * k;
-    else
-        top += glyph_h / 2;  // room for the top tick label
-    int bottom = H - 1 - (pad + tick_len + 4 * k + th + (spec.x_label.empty() ? 0 : th + 6 * k));
-    bottom = std::max(bottom, top + 10);
-    Ticks yt = make_ticks(yr, std::max(2, (bottom - top) / (55 * k)), k);
-    int left = std::min(pad + yt.widest + tick_len + 4 * k, W / 2);
-    int right = std::max(left + 10, W - 1 - pad - 14 * k);
-    Ticks xt;
-    for (int target = std::max(2, (right - left) / (90 * k)); target >= 1; --target) {
-        xt = make_ticks(xr, target, k);
-        double spacing = xt.step / (xr.hi - xr.lo) * (right - left);
-        if (xt.widest + 14 * k <= spacing) break;
+    const double tick_h = measure_text("0", z.tick_font).height();
+    const double label_h = measure_text("Ag", z.label_font).height();
+    const double text_w = std::max(1.0, W - 2 * z.pad);
+    FittedText title;
+    double title_line_h = 0;
+    double top = z.pad;
+    if (!spec.title.empty()) {
+        title = fit_text(spec.title, text_w, z.title_font, z.title_min, 2);
+        title_line_h = measure_text("Ag", title.size_px).height();
+        top += title.lines.size() * title_line_h + 6 * z.s;
     }
-    Mapping m{{left, top, right, bottom}, xr, yr};
+    top += label_h + 4 * z.s;  // the y label (or room for the top tick label)
+    // Room for the x label always: the axis' power of ten may need it without a label.
+    double bottom = H - z.pad - z.tick_len - 3 * z.s - tick_h - label_h - 4 * z.s;
+    bottom = std::max(bottom, top + 10);
+    AxisTicks yt =
+        axis_ticks(yr.lo, yr.hi, std::max(2, int((bottom - top) / (55 * z.s))), spec.y_integer);
+    double widest = 0;
+    for (const auto& l : yt.labels) widest = std::max(widest, measure_text(l, z.tick_font).width);
+    const double left = std::round(std::min(z.pad + widest + z.tick_len + 4 * z.s, W / 2.0));
+    const double right = std::round(std::max(left + 10, W - 1 - z.pad - 14 * z.s));
+    AxisTicks xt;
+    for (int target = std::max(2, int((right - left) / (90 * z.s))); target >= 1; --target) {
+        xt = axis_ticks(xr.lo, xr.hi, target, spec.x_integer);
+        double xw = 0;
+        for (const auto& l : xt.labels) xw = std::max(xw, measure_text(l, z.tick_font).width);
+        double spacing = xt.step / (xr.hi - xr.lo) * (right - left);
+        if (xw + 14 * z.s <= spacing) break;
+    }
+    const Mapping m{{left, std::round(top), right, std::round(bottom)}, xr, yr};
+    const Box& a = m.area;
 
-    // Grid, ticks and tick labels.
+    // Spans, grid, markers.
+    cairo_save(cr);
+    cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
+    cairo_clip(cr);
+    for (const auto& sp : spec.x_spans) {
+        if (!std::isfinite(sp.x0) || !std::isfinite(sp.x1)) continue;
+        double x0 = std::clamp(m.px(std::min(sp.x0, sp.x1)), a.x0, a.x1);
+        double x1 = std::clamp(m.px(std::max(sp.x0, sp.x1)), a.x0, a.x1);
+        set_colour(cr, sp.color, 0.45);
+        cairo_rectangle(cr, x0, a.y0, std::max(1.0, x1 - x0), a.y1 - a.y0);
+        cairo_fill(cr);
+    }
+    cairo_set_line_width(cr, 1);
+    set_colour(cr, kGrid);
+    for (double v : yt.values) hline(cr, a.x0 + 1, a.x1 - 1, m.py(v));
+    for (double v : xt.values) vline(cr, m.px(v), a.y0 + 1, a.y1 - 1);
+    cairo_stroke(cr);
+    const double dash[2] = {5 * z.s, 4 * z.s};
+    cairo_set_dash(cr, dash, 2, 0);
+    set_colour(cr, kMarker);
+    for (double v : spec.x_markers)
+        if (std::isfinite(v) && v >= xr.lo && v <= xr.hi) vline(cr, m.px(v), a.y0 + 1, a.y1 - 1);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+
+    for (const auto& s : spec.series) draw_series(cr, s, m, z, true);
+
+    // Frame, ticks, tick labels.
+    cairo_set_line_width(cr, 1);
+    set_colour(cr, kFrame);
+    cairo_rectangle(cr, crisp(a.x0), crisp(a.y0), a.x1 - a.x0, a.y1 - a.y0);
+    for (double v : yt.values) hline(cr, a.x0 - z.tick_len, a.x0, m.py(v));
+    for (double v : xt.values) vline(cr, m.px(v), a.y1, a.y1 + z.tick_len);
+    cairo_stroke(cr);
+    set_colour(cr, kInk);
     for (size_t i = 0; i < yt.values.size(); ++i) {
-        int y = int(std::lround(m.py(yt.values[i])));
-        fill_rect(img, {left + 1, y, right - 1, y}, kGrid);
-        fill_rect(img, {left - tick_len, y, left - 1, y}, kFrame);
-        draw_text(img, left - tick_len - 3 * k - text_width(yt.labels[i], k), y - glyph_h / 2,
-                  yt.labels[i], kInk, k);
+        double w = measure_text(yt.labels[i], z.tick_font).width;
+        show_text(cr, a.x0 - z.tick_len - 3 * z.s - w, m.py(yt.values[i]) - tick_h / 2,
+                  yt.labels[i], z.tick_font);
     }
     for (size_t i = 0; i < xt.values.size(); ++i) {
-        int x = int(std::lround(m.px(xt.values[i])));
-        fill_rect(img, {x, top + 1, x, bottom - 1}, kGrid);
-        fill_rect(img, {x, bottom + 1, x, bottom + tick_len}, kFrame);
-        draw_text(img, x - text_width(xt.labels[i], k) / 2 + k, bottom + tick_len + 4 * k,
-                  xt.labels[i], kInk, k);
-    }
-    for (double v : spec.x_markers) {
-        if (!std::isfinite(v) || v < xr.lo || v > xr.hi) continue;
-        dashed_vline(img, int(std::lround(m.px(v))), top + 1, bottom - 1, k, kMarker);
+        double w = measure_text(xt.labels[i], z.tick_font).width;
+        double x = std::clamp(m.px(xt.values[i]) - w / 2, 1.0, W - 1 - w);
+        show_text(cr, x, a.y1 + z.tick_len + 3 * z.s, xt.labels[i], z.tick_font);
     }
 
-    // Series, keeping the total ink for the legend placement.
-    int aw = right - left + 1, ah = bottom - top + 1;
-    std::vector<float> ink(size_t(aw) * ah, 0.0f);
-    for (const auto& s : spec.series) {
-        Coverage cov = cover_series(s, m, z);
-        composite(img, cov, s.color);
-        for (size_t i = 0; i < ink.size(); ++i) ink[i] += cov.a[i];
-    }
-    outline_rect(img, m.area, kFrame);
-    draw_legend(img, spec, m.area, ink, z);
+    draw_legend(cr, spec, m, z);
 
-    // Title, axis labels.
-    int y = pad;
-    if (!spec.title.empty()) {
-        int tw = text_width(spec.title, 2 * k);
-        draw_text(img, std::max(pad, (W - tw) / 2), y, spec.title, kInk, 2 * k);
-        y += text_height(2 * k) + 8 * k;
+    // Title, axis labels (with the axis' power of ten).
+    set_colour(cr, kInk);
+    double y = z.pad;
+    for (const std::string& line : title.lines) {
+        double w = measure_text(line, title.size_px).width;
+        show_text(cr, std::max(z.pad, (W - w) / 2), y, line, title.size_px);
+        y += title_line_h;
     }
-    if (!spec.y_label.empty())
-        draw_text(img, std::max(pad, left - yt.widest / 2), y, spec.y_label, kInk, k);
-    if (!spec.x_label.empty()) {
-        int xw = text_width(spec.x_label, k);
-        draw_text(img, std::max(pad, (left + right - xw) / 2),
-                  bottom + tick_len + 4 * k + th + 6 * k, spec.x_label, kInk, k);
+    std::string ylab = with_multiplier(spec.y_label, yt.exponent);
+    if (!ylab.empty())
+        show_text(cr, std::max(z.pad, a.x0 - widest * 0.5 - z.tick_len), a.y0 - label_h - 4 * z.s,
+                  elide_text(ylab, W - z.pad - std::max(z.pad, a.x0 - widest * 0.5 - z.tick_len),
+                             z.label_font),
+                  z.label_font);
+    std::string xlab = elide_text(with_multiplier(spec.x_label, xt.exponent), text_w, z.label_font);
+    if (!xlab.empty()) {
+        double w = measure_text(xlab, z.label_font).width;
+        show_text(cr, std::clamp((a.x0 + a.x1 - w) / 2, z.pad, W - z.pad - w),
+                  a.y1 + z.tick_len + 3 * z.s + tick_h + 4 * z.s, xlab, z.label_font);
     }
-    return img;
+    cairo_restore(cr);
 }
 
-void write_plot_png(const std::string& path, const PlotSpec& spec) {
+void check_size(const PlotSpec& spec) {
+    if (spec.width <= 0 || spec.height <= 0)
+        throw std::invalid_argument("render_plot: width and height must be positive");
+}
+
+int figure_width(const std::vector<PlotSpec>& panels) {
+    int w = 0;
+    for (const auto& p : panels) check_size(p), w = std::max(w, p.width);
+    return w;
+}
+
+int figure_height(const std::vector<PlotSpec>& panels) {
+    int h = 0;
+    for (const auto& p : panels) h += p.height;
+    return h;
+}
+
+void draw_figure(cairo_t* cr, const std::vector<PlotSpec>& panels) {
+    set_colour(cr, Rgb(1.0f));
+    cairo_paint(cr);
+    double y = 0;
+    for (const auto& p : panels) {
+        cairo_save(cr);
+        cairo_translate(cr, 0, y);
+        draw_plot(cr, p);
+        cairo_restore(cr);
+        y += p.height;
+    }
+}
+
+std::string svg_path(const std::string& png_path) {
+    return std::filesystem::path(png_path).replace_extension(".svg").string();
+}
+
+}  // namespace
+
+Image render_plot(const PlotSpec& spec) {
+    check_size(spec);
+    CairoImage canvas(spec.width, spec.height);
+    draw_plot(canvas.cr(), spec);
+    return canvas.to_image();
+}
+
+std::string plot_svg(const PlotSpec& spec) {
+    check_size(spec);
+    return draw_svg(spec.width, spec.height, [&](cairo_t* cr) { draw_plot(cr, spec); });
+}
+
+Image render_figure(const std::vector<PlotSpec>& panels) {
+    int w = figure_width(panels), h = figure_height(panels);
+    if (w == 0 || h == 0) return Image();
+    CairoImage canvas(w, h);
+    draw_figure(canvas.cr(), panels);
+    return canvas.to_image();
+}
+
+std::string figure_svg(const std::vector<PlotSpec>& panels) {
+    int w = std::max(1, figure_width(panels)), h = std::max(1, figure_height(panels));
+    return draw_svg(w, h, [&](cairo_t* cr) { draw_figure(cr, panels); });
+}
+
+std::string write_plot(const std::string& path, const PlotSpec& spec) {
     write_png(path, render_plot(spec), false);
+    std::string svg = svg_path(path);
+    write_text_file(svg, plot_svg(spec));
+    return svg;
+}
+
+std::string write_figure(const std::string& path, const std::vector<PlotSpec>& panels) {
+    write_png(path, render_figure(panels), false);
+    std::string svg = svg_path(path);
+    write_text_file(svg, figure_svg(panels));
+    return svg;
 }
 
 Image stack_vertically(const std::vector<Image>& panels) {

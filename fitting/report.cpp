@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "core/atomic_file.h"
+#include "core/colorbar.h"
 #include "core/colormap.h"
 #include "core/contact_sheet.h"
 #include "core/plot.h"
@@ -58,11 +59,17 @@ SheetTile sheet_tile(Image img, int tile_width, std::string caption) {
 
 }  // namespace
 
-Image eigen_texture_picture(const FingertipModel& model, const Image& analysis_mask, int k) {
+float eigen_peak(const FingertipModel& model, int k) {
     const Image& e = model.eigen;
     float peak = 0;
     for (int p = 0; p < e.width * e.height; ++p)
         peak = std::max(peak, std::abs(e.pixels[size_t(p) * e.channels + k]));
+    return peak;
+}
+
+Image eigen_texture_picture(const FingertipModel& model, const Image& analysis_mask, int k) {
+    const Image& e = model.eigen;
+    const float peak = eigen_peak(model, k);
     Image out(e.width, e.height, 3);
     for (int y = 0; y < e.height; ++y)
         for (int x = 0; x < e.width; ++x) {
@@ -85,7 +92,9 @@ void write_fit_report(const PreparedSet& ps, const FitResult& fr, const std::str
     jobs.push_back([&] {
         std::vector<SheetTile> eig(m.components);
         tbb::parallel_for(0, m.components, [&](int k) {
-            Image pic = eigen_texture_picture(m, ps.mask, k);
+            const double peak = eigen_peak(m, k);
+            Image pic = with_colorbar(eigen_texture_picture(m, ps.mask, k),
+                                      {-peak, peak, ColorMap::Diverging, "U" + std::to_string(k)});
             write_png(path("eigen_U" + std::to_string(k) + ".png"), pic, false);
             eig[k] = sheet_tile(
                 std::move(pic), 256,
@@ -98,7 +107,7 @@ void write_fit_report(const PreparedSet& ps, const FitResult& fr, const std::str
     // outside the examples' range, which the plot shows past both ends).
     jobs.push_back([&] {
         double fmax = m.examples.back().force_n;
-        std::vector<Image> panels(m.components);
+        std::vector<PlotSpec> panels(m.components);
         tbb::parallel_for(0, m.components, [&](int k) {
             PlotSpec spec;
             spec.title = "component " + std::to_string(k) + " (" +
@@ -123,9 +132,9 @@ void write_fit_report(const PreparedSet& ps, const FitResult& fr, const std::str
                 dots.y.push_back(e.coefficients[k]);
             }
             spec.series = {curve, dots};
-            panels[k] = render_plot(spec);
+            panels[k] = std::move(spec);
         });
-        write_png(path("coefficients.png"), stack_vertically(panels), false);
+        write_figure(path("coefficients.png"), panels);
     });
 
     // Variance explained per component and cumulative.
@@ -136,6 +145,7 @@ void write_fit_report(const PreparedSet& ps, const FitResult& fr, const std::str
         spec.y_label = "fraction";
         spec.y_min = 0;
         spec.y_max = 1;
+        spec.x_integer = true;
         PlotSeries per, cum;
         per.label = "per component";
         per.style = PlotSeries::Style::LinePoints;
@@ -151,7 +161,7 @@ void write_fit_report(const PreparedSet& ps, const FitResult& fr, const std::str
             cum.y.push_back(c);
         }
         spec.series = {per, cum};
-        write_plot_png(path("variance.png"), spec);
+        write_plot(path("variance.png"), spec);
     });
 
     // Figure 6: examples (registered, exposure-compensated) above their reconstructions.

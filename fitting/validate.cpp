@@ -138,7 +138,17 @@ std::string validation_json(const std::vector<SetValidation>& sets,
     return j.dump(2) + "\n";
 }
 
-void write_validation_plot(const std::string& path, const std::vector<SetValidation>& sets) {
+std::string set_display_name(const std::string& dir) {
+    std::string d = dir;
+    while (d.size() > 1 && (d.back() == '/' || d.back() == '\\')) d.pop_back();
+    std::string name = std::filesystem::path(d).filename().string();
+    if (name.empty() || name == "." || name == "..")
+        name = std::filesystem::absolute(d).lexically_normal().filename().string();
+    if (name.empty()) name = d;
+    return name;
+}
+
+PlotSpec validation_plot(const std::vector<SetValidation>& sets) {
     const Rgb colors[] = {Rgb(0.12f, 0.47f, 0.71f), Rgb(0.84f, 0.15f, 0.16f),
                           Rgb(0.17f, 0.63f, 0.17f), Rgb(0.58f, 0.40f, 0.74f),
                           Rgb(1.0f, 0.5f, 0.05f)};
@@ -150,7 +160,7 @@ void write_validation_plot(const std::string& path, const std::vector<SetValidat
     double fmax = 0;
     for (size_t s = 0; s < sets.size(); ++s) {
         PlotSeries ser;
-        ser.label = std::filesystem::path(sets[s].dir).filename().string();
+        ser.label = set_display_name(sets[s].dir);
         ser.style = PlotSeries::Style::LinePoints;
         ser.color = colors[s % 5];
         for (const LeaveOneOut& r : sets[s].loo) {
@@ -166,7 +176,11 @@ void write_validation_plot(const std::string& path, const std::vector<SetValidat
     one.x = {0.0, fmax};
     one.y = {1.0, 1.0};
     spec.series.push_back(one);
-    write_plot_png(path, spec);
+    return spec;
+}
+
+void write_validation_plot(const std::string& path, const std::vector<SetValidation>& sets) {
+    write_plot(path, validation_plot(sets));
 }
 
 }  // namespace blanch::fitting

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/plot.h"
 #include "fitting/fit.h"
 
 namespace blanch::fitting {
@@ -44,7 +45,14 @@ std::string validation_table(const std::vector<SetValidation>& sets,
                              const std::vector<SetComparison>& pairs);
 std::string validation_json(const std::vector<SetValidation>& sets,
                             const std::vector<SetComparison>& pairs);
-/// Relative error against force, one curve per set, with the naive level (1) dashed.
+/// A set's name in legends: the last component of its folder, trailing slashes ignored
+/// ("sets/alice/" -> "alice").
+std::string set_display_name(const std::string& dir);
+
+/// Relative error against force, one curve per set, with the naive level (1).
+PlotSpec validation_plot(const std::vector<SetValidation>& sets);
+
+/// validation_plot written as PNG and an .svg twin.
 void write_validation_plot(const std::string& path, const std::vector<SetValidation>& sets);
 
 }  // namespace blanch::fitting

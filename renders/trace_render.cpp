@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/plot.h"
+#include "scenes/finger_palette.h"
 #include "scenes/scene.h"
 #include "scenes/skin_resources.h"
 #include "scenes/viscosity_filter.h"
@@ -18,12 +19,6 @@ namespace blanch {
 namespace fs = std::filesystem;
 
 namespace {
-
-const Rgb kFingerColours[5] = {{0.58f, 0.40f, 0.74f},
-                               {0.84f, 0.15f, 0.16f},
-                               {0.12f, 0.47f, 0.71f},
-                               {0.17f, 0.63f, 0.17f},
-                               {1.00f, 0.50f, 0.05f}};
 
 Rgb lighter(Rgb c) {
     return c * 0.4f + Rgb(0.6f);
@@ -54,59 +49,6 @@ std::string caption(const TraceFrame& f, const std::vector<size_t>& fingers) {
     return s;
 }
 
-void write_force_plot(const std::string& path, const ForceTrace& trace,
-                      const std::vector<FingerForces>& filtered,
-                      const std::vector<TraceFrame>& frames, const std::vector<size_t>& fingers,
-                      bool filter) {
-    PlotSpec p;
-    p.title = filter ? "Force per finger: raw and viscosity-filtered (tau 0.195 s)"
-                     : "Force per finger (filter off: raw)";
-    p.x_label = "time (s); dashed: rendered frames";
-    p.y_label = "force (N)";
-    p.y_min = 0;
-    p.width = 1000;
-    for (size_t f : fingers) {
-        PlotSeries raw{std::string(kFingerNames[f]) + " raw", {}, {}, lighter(kFingerColours[f])};
-        PlotSeries filt{
-            std::string(kFingerNames[f]) + (filter ? " filtered" : ""), {}, {}, kFingerColours[f]};
-        for (size_t i = 0; i < trace.records.size(); ++i) {
-            raw.x.push_back(trace.records[i].time_s);
-            raw.y.push_back(trace.records[i].forces_n[f]);
-            filt.x.push_back(trace.records[i].time_s);
-            filt.y.push_back(filtered[i][f]);
-        }
-        if (filter) p.series.push_back(std::move(raw));
-        p.series.push_back(std::move(filt));
-    }
-    for (const TraceFrame& fr : frames) p.x_markers.push_back(fr.time_s);
-    write_plot_png(path, p);
-}
-
-void write_coefficient_plot(const std::string& path, const fitting::FingertipModel& model,
-                            const std::vector<TraceFrame>& frames,
-                            const std::vector<size_t>& fingers) {
-    std::vector<Image> panels;
-    for (int k = 0; k < model.components; ++k) {
-        PlotSpec p;
-        p.title = "y" + std::to_string(k) + " (eigen-texture coefficient) per frame";
-        p.x_label = "time (s)";
-        p.y_label = "y" + std::to_string(k);
-        p.width = 1000;
-        p.height = 300;
-        for (size_t f : fingers) {
-            PlotSeries s{kFingerNames[f], {}, {}, kFingerColours[f], PlotSeries::Style::LinePoints};
-            for (const TraceFrame& fr : frames) {
-                s.x.push_back(fr.time_s);
-                s.y.push_back(model.coefficients(fr.forces_n[f])[size_t(k)]);
-            }
-            p.series.push_back(std::move(s));
-        }
-        panels.push_back(render_plot(p));
-    }
-    if (panels.empty()) return;
-    write_png(path, stack_vertically(panels), false);
-}
-
 std::string frames_csv(const std::vector<TraceFrame>& frames) {
     std::ostringstream s;
     s << "frame,time_s";
@@ -122,6 +64,57 @@ std::string frames_csv(const std::vector<TraceFrame>& frames) {
 }
 
 }  // namespace
+
+PlotSpec trace_force_plot(const ForceTrace& trace, const std::vector<FingerForces>& filtered,
+                          const std::vector<TraceFrame>& frames, const std::vector<size_t>& fingers,
+                          bool filter) {
+    PlotSpec p;
+    p.title = filter ? "Force per finger: raw and viscosity-filtered (tau 0.195 s)"
+                     : "Force per finger (filter off: raw)";
+    p.x_label = "time (s); dashed: rendered frames";
+    p.y_label = "force (N)";
+    p.y_min = 0;
+    p.width = 1000;
+    for (size_t f : fingers) {
+        PlotSeries raw{std::string(kFingerNames[f]) + " raw", {}, {}, lighter(finger_colour(f))};
+        PlotSeries filt{
+            std::string(kFingerNames[f]) + (filter ? " filtered" : ""), {}, {}, finger_colour(f)};
+        for (size_t i = 0; i < trace.records.size(); ++i) {
+            raw.x.push_back(trace.records[i].time_s);
+            raw.y.push_back(trace.records[i].forces_n[f]);
+            filt.x.push_back(trace.records[i].time_s);
+            filt.y.push_back(filtered[i][f]);
+        }
+        if (filter) p.series.push_back(std::move(raw));
+        p.series.push_back(std::move(filt));
+    }
+    for (const TraceFrame& fr : frames) p.x_markers.push_back(fr.time_s);
+    return p;
+}
+
+std::vector<PlotSpec> trace_coefficient_plot(const fitting::FingertipModel& model,
+                                             const std::vector<TraceFrame>& frames,
+                                             const std::vector<size_t>& fingers) {
+    std::vector<PlotSpec> panels;
+    for (int k = 0; k < model.components; ++k) {
+        PlotSpec p;
+        p.title = "y" + std::to_string(k) + " (eigen-texture coefficient) per frame";
+        p.x_label = "time (s)";
+        p.y_label = "y" + std::to_string(k);
+        p.width = 1000;
+        p.height = 300;
+        for (size_t f : fingers) {
+            PlotSeries s{kFingerNames[f], {}, {}, finger_colour(f), PlotSeries::Style::LinePoints};
+            for (const TraceFrame& fr : frames) {
+                s.x.push_back(fr.time_s);
+                s.y.push_back(model.coefficients(fr.forces_n[f])[size_t(k)]);
+            }
+            p.series.push_back(std::move(s));
+        }
+        panels.push_back(std::move(p));
+    }
+    return panels;
+}
 
 std::optional<std::string> skin_model_dir(const Job& job) {
     if (!job.materials) return std::nullopt;
@@ -167,12 +160,12 @@ TraceRenderResult render_trace(const Job& job, const TraceRenderOptions& o, std:
     }
 
     fs::create_directories(o.dir);
-    write_force_plot((fs::path(o.dir) / "forces.png").string(), trace, filtered, result.frames,
-                     fingers, o.filter);
+    write_plot((fs::path(o.dir) / "forces.png").string(),
+               trace_force_plot(trace, filtered, result.frames, fingers, o.filter));
     if (auto model_dir = skin_model_dir(job)) {
         auto model = job.skin_resources->model(*model_dir);
-        write_coefficient_plot((fs::path(o.dir) / "coefficients.png").string(), *model,
-                               result.frames, fingers);
+        auto panels = trace_coefficient_plot(*model, result.frames, fingers);
+        if (!panels.empty()) write_figure((fs::path(o.dir) / "coefficients.png").string(), panels);
     } else {
         result.notes.push_back("no coefficients.png: the job has no skin material");
     }

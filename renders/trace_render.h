@@ -4,14 +4,17 @@
 // resamples forces and poses at the frame rate (scenes/trace_sampling.h) and renders the
 // frames with the resume and range rules of renders/frame_sequence.h. Beside the frames:
 // forces.png (raw and filtered force per finger against time, the frames marked),
-// coefficients.png (the skin model's y_k of each pressed finger against time) and frames.csv
-// (frame, time, filtered force per finger).
+// coefficients.png (the skin model's y_k of each pressed finger against time), each with an
+// SVG twin, in the finger palette (scenes/finger_palette.h), and frames.csv (frame, time,
+// filtered force per finger).
 #pragma once
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/plot.h"
+#include "fitting/model.h"
 #include "renders/frame_sequence.h"
 #include "scenes/force_trace.h"
 #include "scenes/job.h"
@@ -38,6 +41,16 @@ struct TraceRenderResult {
 
 /// The model folder of the job's first skin material, if it has one.
 std::optional<std::string> skin_model_dir(const Job& job);
+
+/// forces.png: raw (lighter) and filtered force of each finger in `fingers` against time.
+PlotSpec trace_force_plot(const ForceTrace& trace, const std::vector<FingerForces>& filtered,
+                          const std::vector<TraceFrame>& frames, const std::vector<size_t>& fingers,
+                          bool filter);
+
+/// coefficients.png: one panel per component, y_k of each finger's force per frame.
+std::vector<PlotSpec> trace_coefficient_plot(const fitting::FingertipModel& model,
+                                             const std::vector<TraceFrame>& frames,
+                                             const std::vector<size_t>& fingers);
 
 /// Reads the trace (InputError with file and line for bad input), renders the frames of the
 /// range that are not finished, writes the plots, frames.csv, sheet and MP4.

@@ -1,17 +1,11 @@
 // Force and joint-angle plot of a run; see force_plot.h.
 #include "sim/force_plot.h"
 
-#include "core/image.h"
-#include "core/plot.h"
+#include "scenes/finger_palette.h"
 
 namespace blanch::sim {
 
-void write_simulation_plot(const std::string& path, const SimResult& r, const std::string& title) {
-    const Rgb kColors[5] = {{0.84f, 0.15f, 0.16f},
-                            {0.12f, 0.47f, 0.71f},
-                            {0.17f, 0.63f, 0.17f},
-                            {0.58f, 0.40f, 0.74f},
-                            {1.0f, 0.50f, 0.05f}};
+std::vector<PlotSpec> simulation_plot(const SimResult& r, const std::string& title) {
     PlotSpec forces;
     forces.title = title + ": fingertip normal forces";
     forces.x_label = "time (s)";
@@ -19,7 +13,7 @@ void write_simulation_plot(const std::string& path, const SimResult& r, const st
     for (int f = 0; f < 5; ++f) {
         PlotSeries s;
         s.label = kFingerNames[f];
-        s.color = kColors[f];
+        s.color = finger_colour(size_t(f));
         for (const SimSample& x : r.samples) {
             s.x.push_back(x.t_s);
             s.y.push_back(x.forces_n[f]);
@@ -35,6 +29,8 @@ void write_simulation_plot(const std::string& path, const SimResult& r, const st
     }
     forces.series.push_back(grip);
     forces.y_min = 0;
+    if (r.spring_s)
+        forces.x_spans.push_back({r.spring_s->first, r.spring_s->second, "spring pulls"});
 
     PlotSpec angles;
     angles.title = "flexion angles";
@@ -49,7 +45,7 @@ void write_simulation_plot(const std::string& path, const SimResult& r, const st
         s.label = n;
         int f = n.rfind("thumb", 0) == 0 ? 0 : n.rfind("index", 0) == 0 ? 1 : 2;
         s.color =
-            kColors[f] *
+            finger_colour(size_t(f)) *
             (n.find("dip") != std::string::npos || n.find("ip") == n.size() - 2 ? 0.6f : 1.0f);
         for (const SimSample& x : r.samples) {
             s.x.push_back(x.t_s);
@@ -57,7 +53,12 @@ void write_simulation_plot(const std::string& path, const SimResult& r, const st
         }
         angles.series.push_back(s);
     }
-    write_png(path, stack_vertically({render_plot(forces), render_plot(angles)}), false);
+    return {forces, angles};
+}
+
+std::string write_simulation_plot(const std::string& path, const SimResult& r,
+                                  const std::string& title) {
+    return write_figure(path, simulation_plot(r, title));
 }
 
 }  // namespace blanch::sim

@@ -74,6 +74,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
     r.reference_rad = ref;
     r.object_start_m = start;
     r.gravity_dir = frame.down;
+    if (sc.spring) r.spring_s = std::make_pair(sc.spring->start_s, sc.spring->end_s);
     const mjModel* m = w.m();
     mjData* d = w.d();
     const int object_body = w.id(mjOBJ_BODY, "object");

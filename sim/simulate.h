@@ -4,7 +4,9 @@
 // distal phalanx (newtons, raw: the renderer's viscosity filter smooths), every joint's local
 // rotation under its WebXR name, the hinge angles and the object's position.
 #pragma once
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/gltf.h"
@@ -29,8 +31,9 @@ struct SimResult {
     std::vector<std::string> hinge_names;
     std::vector<double> reference_rad;  // the reference grasp
     Vec3 object_start_m;
-    Vec3 gravity_dir;   // unit
-    double wall_s = 0;  // wall time of the stepping loop
+    Vec3 gravity_dir;                                   // unit
+    std::optional<std::pair<double, double>> spring_s;  // when the spring pulls (s), if any
+    double wall_s = 0;                                  // wall time of the stepping loop
     long steps = 0;
 };
 

@@ -2,6 +2,8 @@
 // tiles and captions land on the sheet; to_display sRGB-encodes; the maps' ends are right.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/color.h"
 #include "core/colormap.h"
 #include "core/contact_sheet.h"
@@ -44,8 +46,9 @@ TEST(ContactSheet, DimensionsFollowColumnsTileWidthAndCaptions) {
     tiles[4].caption = "frame 4";
     Image captioned = make_contact_sheet(tiles, 3, 64);
     EXPECT_EQ(captioned.width, three.width);
-    EXPECT_GE(captioned.height, three.height + 2 * text_height());
-    EXPECT_LE(captioned.height, three.height + 2 * (text_height() + 8));
+    const int line = int(std::ceil(measure_text("Ag", kCaptionFontPx).height()));
+    EXPECT_GE(captioned.height, three.height + 2 * line);
+    EXPECT_LE(captioned.height, three.height + 2 * (line + 8));
     // More columns than tiles: as wide as the tiles need.
     EXPECT_EQ(make_contact_sheet(tiles, 10, 64).width, 5 * 64 + 6 * gap);
     EXPECT_TRUE(make_contact_sheet({}, 3, 64).empty());

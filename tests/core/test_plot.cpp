@@ -1,12 +1,15 @@
-// Plots: nice ticks, compact tick labels, and what a person checks by eye: a line y = x lies
+// Plots: nice ticks, one label format per axis, integer ticks on discrete axes, titles
+// that fit, shaded spans, PNG and SVG output, and what a person checks by eye: a line y = x lies
 // on the diagonal of the plot area, series colours show, degenerate data does not crash.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "core/plot.h"
 #include "core/plot_ticks.h"
+#include "core/text.h"
 
 using namespace blanch;
 
@@ -86,15 +89,76 @@ TEST(Plot, NiceTicksAreRoundAndCoverTheRange) {
 }
 
 TEST(Plot, TickLabelsAreCompact) {
-    EXPECT_EQ(format_tick(0.25, 0.05), "0.25");
-    EXPECT_EQ(format_tick(0.6000000000000001, 0.2), "0.6");
-    EXPECT_EQ(format_tick(-3, 1), "-3");
-    EXPECT_EQ(format_tick(1200, 200), "1200");
-    EXPECT_EQ(format_tick(1e-17, 0.5), "0");
-    EXPECT_EQ(format_tick(0.001, 0.001), "1e-3");
-    EXPECT_EQ(format_tick(0.0015, 0.0005), "1.5e-3");
-    EXPECT_EQ(format_tick(2.5e6, 5e5), "2.5e6");
-    EXPECT_EQ(format_tick(3e6, 1e6), "3e6");
+    auto labels = [](double lo, double hi, int target, int* e = nullptr) {
+        AxisTicks t = axis_ticks(lo, hi, target);
+        if (e) *e = t.exponent;
+        return t.labels;
+    };
+    using V = std::vector<std::string>;
+    EXPECT_EQ(labels(0, 1, 5), (V{"0.0", "0.2", "0.4", "0.6", "0.8", "1.0"}));
+    EXPECT_EQ(labels(-3, 3, 6), (V{"-3", "-2", "-1", "0", "1", "2", "3"}));
+    EXPECT_EQ(labels(0, 0.1, 4), (V{"0.00", "0.02", "0.04", "0.06", "0.08", "0.10"}));
+    EXPECT_EQ(labels(800, 1600, 4), (V{"800", "1000", "1200", "1400", "1600"}));
+    int e = 0;
+    EXPECT_EQ(labels(0, 3e6, 6, &e), (V{"0.0", "0.5", "1.0", "1.5", "2.0", "2.5", "3.0"}));
+    EXPECT_EQ(e, 6);
+    EXPECT_EQ(multiplier_text(6), "\u00d710\u2076");
+    EXPECT_EQ(multiplier_text(-3), "\u00d710\u207b\u00b3");
+    EXPECT_EQ(multiplier_text(0), "");
+    // The issue's case: 9.8e-3 and 1.1e-2 on one axis. One power of ten, one decimal count.
+    V small = labels(0.0095, 0.0112, 8, &e);
+    EXPECT_EQ(e, -2);
+    EXPECT_EQ(small, (V{"0.96", "0.98", "1.00", "1.02", "1.04", "1.06", "1.08", "1.10", "1.12"}));
+    std::vector<std::string> zero = tick_labels({-1e-19, 0.0, 0.5}, 0.5, &e);
+    EXPECT_EQ(zero[0], "0.0");  // no "-0.0"
+}
+
+// One format per axis: every label of an axis has the same number of decimals and none is
+// in e-notation, for ranges across magnitudes; the labels read back as the tick values.
+TEST(Plot, TickFormatIsConsistentWithinAnAxis) {
+    for (double lo : {-7.3e-5, 0.0, 0.0012, 0.0098, 0.3, 12.0, -4e3, 9.5e4, 2e7})
+        for (double span : {1e-4, 3e-3, 0.07, 1.3, 55.0, 8e5})
+            for (int target : {3, 5, 8}) {
+                AxisTicks t = axis_ticks(lo, lo + span, target);
+                if (t.values.size() < 2) continue;
+                auto decimals = [](const std::string& s) {
+                    size_t dot = s.find('.');
+                    return dot == std::string::npos ? 0 : int(s.size() - dot - 1);
+                };
+                for (size_t i = 0; i < t.labels.size(); ++i) {
+                    EXPECT_EQ(t.labels[i].find('e'), std::string::npos) << t.labels[i];
+                    EXPECT_EQ(decimals(t.labels[i]), decimals(t.labels[0]))
+                        << lo << " +" << span << ": " << t.labels[0] << " vs " << t.labels[i];
+                    double back = std::stod(t.labels[i]) * std::pow(10.0, t.exponent);
+                    // Within a millionth of a step (or rounding of the value's magnitude).
+                    EXPECT_NEAR(back, t.values[i], 1e-6 * t.step + 1e-15 * std::abs(t.values[i]))
+                        << t.labels[i];
+                    // Short, unless the span is a sliver of the magnitude (then the digits
+                    // that tell the ticks apart are needed).
+                    if (span >= 1e-3 * std::max(std::abs(lo), std::abs(lo + span))) {
+                        EXPECT_LE(t.labels[i].size(), 7u) << t.labels[i];
+                    }
+                }
+                // Distinct ticks get distinct labels.
+                for (size_t i = 1; i < t.labels.size(); ++i)
+                    EXPECT_NE(t.labels[i], t.labels[i - 1]);
+            }
+}
+
+// A discrete axis (component index) gets integer ticks only, whatever its span.
+TEST(Plot, IntegerAxesGetIntegerTicks) {
+    for (double hi : {0.04, 1.12, 2.12, 3.12, 7.5, 40.0, 333.0})
+        for (int target : {2, 5, 10, 20}) {
+            AxisTicks t = axis_ticks(-0.12, hi, target, true);
+            EXPECT_GE(t.step, 1.0);
+            for (size_t i = 0; i < t.values.size(); ++i) {
+                EXPECT_EQ(t.values[i], std::round(t.values[i])) << hi << " " << target;
+                EXPECT_EQ(t.labels[i].find('.'), std::string::npos) << t.labels[i];
+            }
+        }
+    // Unconstrained, the same axis does get fractional ticks (the bug this guards).
+    AxisTicks free = axis_ticks(-0.12, 3.12, 10, false);
+    EXPECT_LT(free.step, 1.0);
 }
 
 TEST(Plot, DiagonalLineLiesOnTheDiagonalOfThePlotArea) {
@@ -221,7 +285,102 @@ TEST(Plot, StackAndWrite) {
     EXPECT_EQ(stacked.height, 240);
     EXPECT_EQ(stacked.rgb(250, 200), Rgb(1.0f));  // padding right of the narrower panel
     EXPECT_TRUE(stack_vertically({}).empty());
-    auto path = std::filesystem::temp_directory_path() / "blanch_test_plot" / "p.png";
-    write_plot_png(path.string(), a);
-    EXPECT_GT(std::filesystem::file_size(path), 100u);
+}
+
+namespace {
+bool white(Rgb c) {
+    return c.x > 0.99f && c.y > 0.99f && c.z > 0.99f;
+}
+}  // namespace
+
+// The validation title of the issue (longer than the plot is wide at the title size) is
+// shrunk or wrapped to fit: every line measures inside the margins, and no ink reaches the
+// image's left or right edge.
+TEST(Plot, LongTitlesFitInsideTheImage) {
+    const std::string title =
+        "leave-one-out relative error (1 = no better than the zero-force image) over every "
+        "example set, with the naive level";
+    for (int width : {400, 800, 1600}) {
+        PlotSpec spec;
+        spec.title = title;
+        spec.width = width;
+        spec.height = width * 5 / 8;
+        spec.series.push_back({"a", {0, 1}, {0, 1}});
+        double size = 16.0 * std::max(1.0, width / 800.0);
+        FittedText ft = fit_text(title, width - 2 * 10.0 * size / 16, size, size * 11 / 16, 2);
+        ASSERT_FALSE(ft.lines.empty());
+        for (const std::string& l : ft.lines) {
+            TextExtent e = measure_text(l, ft.size_px);
+            EXPECT_LE(e.ink_x1, width - 20.0 * size / 16) << l;
+            EXPECT_GE(e.ink_x0, -1.0);
+        }
+        Image img = render_plot(spec);
+        for (int y = 0; y < img.height; ++y)
+            for (int x : {0, 1, 2, img.width - 3, img.width - 2, img.width - 1})
+                ASSERT_TRUE(white(img.rgb(x, y))) << width << ": ink at " << x << "," << y;
+        // The title is there: ink in the top rows.
+        int ink = 0;
+        for (int y = 0; y < 30 * std::max(1, width / 800); ++y)
+            for (int x = 0; x < img.width; ++x) ink += !white(img.rgb(x, y));
+        EXPECT_GT(ink, 200) << width;
+    }
+}
+
+// A shaded span tints the plot area between its ends and nowhere else.
+TEST(Plot, SpansAreShaded) {
+    PlotSpec spec;
+    spec.series.push_back({"", {0, 10}, {0, 0}, {0, 0, 0}});
+    spec.x_min = 0.0, spec.x_max = 10.0, spec.y_min = -1.0, spec.y_max = 1.0;
+    spec.x_spans.push_back({4, 6, "pull", {1.0f, 0.6f, 0.0f}});
+    Image img = render_plot(spec);
+    Frame f = find_frame(img);
+    auto at = [&](double xv, double yv) {
+        return img.rgb(int(f.x0 + xv / 10 * (f.x1 - f.x0)),
+                       int(f.y1 - (yv + 1) / 2 * (f.y1 - f.y0)));
+    };
+    Rgb in = at(4.7, 0.3), out = at(2.3, 0.3);  // off the grid lines
+    EXPECT_TRUE(in.z < 0.85f && in.x > 0.9f) << in.x << " " << in.y << " " << in.z;
+    EXPECT_TRUE(std::abs(out.x - out.z) < 0.02f) << out.x << " " << out.z;  // grey or white
+}
+
+// Plots are written as a PNG that OpenImageIO reads at the spec's size and an SVG document of
+// the same size beside it; figures stack their panels.
+TEST(Plot, WritesPngAndSvg) {
+    auto dir = std::filesystem::temp_directory_path() / "blanch_test_plot";
+    std::filesystem::create_directories(dir);
+    PlotSpec a;
+    a.width = 640, a.height = 300;
+    a.title = "descenders: gjpqy";
+    a.series.push_back({"finger", {0, 1, 2}, {0, 1, 0.5}});
+    std::string svg = write_plot((dir / "p.png").string(), a);
+    EXPECT_EQ(svg, (dir / "p.svg").string());
+    Image png = read_image((dir / "p.png").string(), false);
+    EXPECT_EQ(png.width, 640);
+    EXPECT_EQ(png.height, 300);
+    std::ifstream in(svg);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(text.rfind("<?xml", 0), 0u) << text.substr(0, 80);
+    size_t open = text.find("<svg");
+    ASSERT_NE(open, std::string::npos);
+    std::string head = text.substr(open, text.find('>', open) - open);
+    EXPECT_NE(head.find("width=\"640"), std::string::npos) << head;
+    EXPECT_NE(head.find("height=\"300"), std::string::npos) << head;
+    EXPECT_NE(text.find("</svg>"), std::string::npos);
+    EXPECT_NE(text.find("<path"), std::string::npos);  // the series and glyphs
+
+    PlotSpec b = a;
+    b.width = 500;
+    write_figure((dir / "f.png").string(), {a, b});
+    Image fig = read_image((dir / "f.png").string(), false);
+    EXPECT_EQ(fig.width, 640);
+    EXPECT_EQ(fig.height, 600);
+    EXPECT_TRUE(std::filesystem::file_size(dir / "f.svg") > 1000u);
+    // The figure's top panel is the plot itself.
+    Image alone = render_plot(a);
+    double diff = 0;
+    for (int y = 0; y < 300; ++y)
+        for (int x = 0; x < 640; ++x)
+            diff += max_component(
+                max(fig.rgb(x, y) - alone.rgb(x, y), alone.rgb(x, y) - fig.rgb(x, y)));
+    EXPECT_LT(diff / (640 * 300), 2.0 / 255);
 }

@@ -16,6 +16,7 @@
 #include "core/skinning.h"
 #include "renders/trace_render.h"
 #include "renders/turntable.h"
+#include "scenes/finger_palette.h"
 #include "scenes/scene.h"
 #include "scenes/viscosity_filter.h"
 #include "support/cli_run.h"
@@ -342,4 +343,52 @@ TEST(Turntable, UnknownLightsModeExitsTwo) {
     EXPECT_NE(r.err.find("--lights must be orbit or fixed, not 'sideways'"), std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(dir / "out" / "frame_0001.exr"));
+}
+
+// forces.png and coefficients.png colour each finger from the one palette
+// (scenes/finger_palette.h) that grip.png uses too: the filtered curve in the finger's
+// colour, the raw one a lighter tint of it, the coefficient curves in the same colour.
+TEST(TracePlots, FingersUseTheSharedPalette) {
+    ForceTrace trace;
+    trace.path = "t.jsonl";
+    for (int i = 0; i < 3; ++i) {
+        TraceRecord r;
+        r.time_s = 0.1 * i;
+        for (size_t f = 0; f < 5; ++f) r.forces_n[f] = double(f + i);
+        trace.records.push_back(r);
+    }
+    std::vector<FingerForces> filtered;
+    for (const auto& r : trace.records) filtered.push_back(r.forces_n);
+    std::vector<TraceFrame> frames(2);
+    frames[1].number = 2, frames[1].time_s = 0.1;
+    std::vector<size_t> fingers = {0, 1, 2, 3, 4};
+    PlotSpec p = trace_force_plot(trace, filtered, frames, fingers, true);
+    int checked = 0;
+    for (const PlotSeries& s : p.series)
+        for (size_t f = 0; f < 5; ++f) {
+            if (s.label == std::string(kFingerNames[f]) + " filtered") {
+                EXPECT_EQ(s.color, finger_colour(f)) << s.label;
+                ++checked;
+            }
+            if (s.label == std::string(kFingerNames[f]) + " raw") {
+                Rgb c = finger_colour(f);  // lighter: each channel between it and white
+                EXPECT_TRUE(s.color.x >= c.x && s.color.y >= c.y && s.color.z >= c.z) << s.label;
+                EXPECT_NE(s.color, c);
+            }
+        }
+    EXPECT_EQ(checked, 5);
+    Job job = tiny_job();
+    auto dir = skin_model_dir(job);
+    ASSERT_TRUE(dir.has_value());
+    auto model = job.skin_resources->model(*dir);
+    std::vector<PlotSpec> panels = trace_coefficient_plot(*model, frames, {1, 3});
+    ASSERT_EQ(int(panels.size()), model->components);
+    for (const PlotSpec& panel : panels) {
+        ASSERT_EQ(panel.series.size(), 2u);
+        EXPECT_EQ(panel.series[0].color, finger_colour(1));
+        EXPECT_EQ(panel.series[1].color, finger_colour(3));
+    }
+    // Distinct fingers, distinct colours.
+    for (size_t a = 0; a < 5; ++a)
+        for (size_t b = a + 1; b < 5; ++b) EXPECT_NE(finger_colour(a), finger_colour(b));
 }

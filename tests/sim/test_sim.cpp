@@ -9,7 +9,9 @@
 
 #include "core/gltf.h"
 #include "core/skinning.h"
+#include "scenes/finger_palette.h"
 #include "scenes/force_trace.h"
+#include "sim/force_plot.h"
 #include "sim/grip_controller.h"
 #include "sim/log_writer.h"
 #include "sim/mujoco_world.h"
@@ -242,4 +244,59 @@ TEST(SimCli, BadScenarioFilesExit2NamingTheFile) {
 }
 
 }  // namespace
+}  // namespace blanch::sim
+
+namespace blanch::sim {
+
+// grip.png / pull.png: fingers in the shared palette (the same colours as the trace's
+// forces.png), the spring interval shaded and named in the legend, PNG and SVG written.
+TEST(SimPlot, SharedPaletteAndTheSpringIntervalShaded) {
+    SimResult r;
+    r.hinge_names = {"index-pip", "thumb-ip"};
+    for (int i = 0; i <= 40; ++i) {
+        SimSample s;
+        s.t_s = 0.1 * i;
+        s.grip_n = 2;
+        for (size_t f = 0; f < 5; ++f) s.forces_n[f] = 0.5 * double(f) + 0.01 * i;
+        s.hinge_rad = {0.3, 0.2};
+        r.samples.push_back(s);
+    }
+    r.spring_s = std::make_pair(1.0, 3.0);
+    std::vector<PlotSpec> panels = sim::simulation_plot(r, "spring-pull");
+    ASSERT_EQ(panels.size(), 2u);
+    for (size_t f = 0; f < 5; ++f) {
+        ASSERT_GT(panels[0].series.size(), f);
+        EXPECT_EQ(panels[0].series[f].label, kFingerNames[f]);
+        EXPECT_EQ(panels[0].series[f].color, finger_colour(f));
+    }
+    ASSERT_EQ(panels[0].x_spans.size(), 1u);
+    EXPECT_EQ(panels[0].x_spans[0].x0, 1.0);
+    EXPECT_EQ(panels[0].x_spans[0].x1, 3.0);
+    EXPECT_FALSE(panels[0].x_spans[0].label.empty());
+    // The shaded span shows in the picture: at mid-height of the force panel, pixels inside
+    // the interval are tinted (warm), pixels before it are not.
+    Image img = render_figure(panels);
+    int tinted_in = 0, tinted_out = 0;
+    auto tinted = [](Rgb c) { return c.x > 0.9f && c.z < 0.85f && c.x - c.z > 0.1f; };
+    const int y = panels[0].height / 2;
+    // The force panel's plot area spans most of the width; t = 0..4 s maps inside it.
+    for (int x = 0; x < img.width; ++x) {
+        Rgb c = img.rgb(x, y);
+        double frac = double(x) / img.width;
+        if (frac > 0.35 && frac < 0.6) tinted_in += tinted(c);
+        if (frac > 0.1 && frac < 0.2) tinted_out += tinted(c);
+    }
+    EXPECT_GT(tinted_in, 50);
+    EXPECT_EQ(tinted_out, 0);
+    // No spring: no span.
+    r.spring_s.reset();
+    EXPECT_TRUE(sim::simulation_plot(r, "grip")[0].x_spans.empty());
+    auto dir = std::filesystem::temp_directory_path() / "blanch_sim_plot";
+    std::filesystem::create_directories(dir);
+    std::string svg = sim::write_simulation_plot((dir / "pull.png").string(), r, "pull");
+    EXPECT_TRUE(std::filesystem::exists(dir / "pull.png"));
+    EXPECT_EQ(svg, (dir / "pull.svg").string());
+    EXPECT_TRUE(std::filesystem::exists(svg));
+}
+
 }  // namespace blanch::sim
