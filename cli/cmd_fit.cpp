@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "fitting/fit.h"
+#include "fitting/fit_sanity.h"
 #include "fitting/report.h"
 
 namespace blanch::cli {
@@ -16,7 +17,7 @@ int cmd_fit(const Args& args) {
     auto t0 = std::chrono::steady_clock::now();
     std::string dir, out, report, forces_from = "auto";
     fitting::FitOptions o;
-    bool no_register = false, no_exposure = false, no_report = false, quiet = false;
+    bool no_register = false, no_exposure = false, no_report = false, quiet = false, strict = false;
     ArgParser p(
         "fit", "DIR -o MODEL [options]",
         "Fits the hemoglobin model (paper section 4) to an example set: sigma_h, eigen textures,\n"
@@ -34,6 +35,7 @@ int cmd_fit(const Args& args) {
     p.option("--report", "DIR", "report folder (default MODEL/report)", &report);
     p.flag("--no-report", "skip the report pictures", &no_report);
     p.flag("-q,--quiet", "print nothing on success", &quiet);
+    p.flag("--strict", "exit 2 (writing nothing) when the fit looks like junk", &strict);
     if (!p.parse(args)) return 0;
     if (out.empty()) throw UsageError("missing -o MODEL (see blanch fit --help)");
     if (o.resolution < 8) throw UsageError("--resolution must be at least 8");
@@ -51,6 +53,14 @@ int cmd_fit(const Args& args) {
     fitting::ExampleSet set = fitting::read_example_set(dir, o.force_source);
     fitting::PreparedSet prepared = fitting::prepare_examples(set, o);
     fitting::FitResult fit = fitting::fit_model(prepared, o);
+    fitting::FitSanity sanity = fitting::check_fit(prepared, fit);
+    std::string reasons;
+    for (const auto& c : sanity.checks)
+        if (!c.passed) {
+            std::cerr << "blanch: warning: " << c.message << "\n";
+            reasons += (reasons.empty() ? "" : "; ") + c.message;
+        }
+    if (strict && !sanity.passed()) throw InputError(dir, "fit rejected (--strict): " + reasons);
     fitting::save_model(fit.model, out);
     if (!no_report)
         fitting::write_fit_report(prepared, fit, report.empty() ? out + "/report" : report);

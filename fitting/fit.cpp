@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "fitting/fit_sanity.h"
 #include "fitting/pca.h"
 #include "fitting/photo.h"
 #include "fitting/pigment.h"
@@ -288,6 +289,7 @@ std::string fit_summary(const PreparedSet& ps, const FitResult& fr) {
     std::snprintf(buf, sizeof buf, "worst reconstruction RMSE (linear RGB, %d components): %.5f\n",
                   m.components, fr.worst_reconstruction_rmse);
     o << buf;
+    o << check_fit(ps, fr).summary();
     return o.str();
 }
 

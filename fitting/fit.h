@@ -60,6 +60,7 @@ FitResult fit_model(const PreparedSet& prepared, const FitOptions& options, int 
 double masked_mse(const Image& a, const Image& b, const Image& mask);
 
 /// The few lines `blanch fit` prints: σh, variance explained, worst reconstruction error,
+/// how much to trust the model (fitting/fit_sanity.h),
 /// registration and exposure per example.
 std::string fit_summary(const PreparedSet& prepared, const FitResult& fit);
 
