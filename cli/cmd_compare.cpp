@@ -35,6 +35,21 @@ void print_row(const char* label, const ModeErrors& e) {
                 e.rmse_naive_subsurface, e.rmse_shader_subsurface, e.rmse_naive_shader, e.relative,
                 e.noise_subsurface, e.relative_denoised);
 }
+
+void print_diffs(const CompareResult& r) {
+    std::printf("%-32s %10s %10s %10s %9s\n", "whole beauty (oiiotool --diff)", "mean err",
+                "RMS err", "max err", "PSNR dB");
+    for (const PairDiff& d : r.diffs) {
+        std::string pair = "  " + d.a + " - " + d.b;
+        std::printf("%-32s %10.5f %10.5f %10.5f %9.2f\n", pair.c_str(), d.diff.mean_error,
+                    d.diff.rms_error, d.diff.max_error, d.diff.psnr_db);
+    }
+}
+
+void warn_noise(const CompareResult& r, int spp, const std::string& where) {
+    std::string w = noise_warning(r.overall, spp);
+    if (!w.empty()) std::cerr << "blanch: warning: " << where << w << "\n";
+}
 }  // namespace
 
 int cmd_compare(const Args& args) {
@@ -46,8 +61,12 @@ int cmd_compare(const Args& args) {
         "job) with the same seed, and writes the three images, error maps (|a-b| x4), a\n"
         "contact sheet and compare.json with the RMSE of each pair over the skin pixels and\n"
         "the relative error RMSE(shader, subsurface) / RMSE(naive, subsurface), overall and\n"
-        "per fingertip. --forces sweeps the force on the job's pressed fingers (all five if\n"
-        "none is pressed) and plots the errors against force.");
+        "per fingertip; and, like oiiotool --diff, the mean, RMS and max error and PSNR of\n"
+        "each pair over the whole beauty, with diff_A_B.exr (A - B). 'sss noise' is the\n"
+        "subsurface image's Monte Carlo noise (from a second seed); 'rel-denois' the relative\n"
+        "error with that noise removed (see docs/rendering.md). --forces sweeps the force on\n"
+        "the job's pressed fingers (all five if none is pressed) and plots the errors against\n"
+        "force.");
     o.add_to(p);
     p.option("--forces", "LIST", "comma-separated forces in newtons to sweep", &forces_text);
     if (!p.parse(args)) return 0;
@@ -68,8 +87,11 @@ int cmd_compare(const Args& args) {
         print_row("overall", r.overall);
         for (size_t f = 0; f < 5; ++f)
             if (r.per_finger[f].pixels) print_row(kFingerNames[f], r.per_finger[f]);
+        print_diffs(r);
+        warn_noise(r, job.render.spp, "");
         std::cerr << "wrote " << dir
-                  << "/{naive,shader,subsurface}.{exr,png}, error maps, sheet.png, compare.json\n";
+                  << "/{naive,shader,subsurface}.{exr,png}, error maps, diff_*.exr, sheet.png, "
+                     "compare.json\n";
         return 0;
     }
     std::vector<size_t> pressed;
@@ -94,6 +116,7 @@ int cmd_compare(const Args& args) {
         char label[32];
         std::snprintf(label, sizeof label, "%.2f N", F);
         print_row(label, r.overall);
+        warn_noise(r, jf.render.spp, std::string(label) + ": ");
         naive.x.push_back(F);
         naive.y.push_back(r.overall.rmse_naive_subsurface_denoised);
         shader.x.push_back(F);

@@ -1,9 +1,13 @@
-// Mode comparison: three renders, error maps, RMSE tables, contact sheet, JSON.
+// Mode comparison: three renders, error maps, RMSE tables, oiiotool-style diffs, contact
+// sheet, JSON.
 #include "renders/compare.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/contact_sheet.h"
@@ -44,6 +48,28 @@ Image error_map(const Image& a, const Image& b) {
     return out;
 }
 
+/// a − b per channel, linear.
+Image difference(const Image& a, const Image& b) {
+    Image out(a.width, a.height, 3);
+    for (size_t p = 0; p < size_t(a.width) * a.height; ++p)
+        for (int c = 0; c < 3; ++c)
+            out.pixels[p * 3 + c] = a.pixels[p * a.channels + c] - b.pixels[p * b.channels + c];
+    return out;
+}
+
+nlohmann::json to_json(const PairDiff& d) {
+    nlohmann::json psnr = std::isfinite(d.diff.psnr_db) ? nlohmann::json(d.diff.psnr_db)
+                                                        : nlohmann::json(nullptr);  // identical
+    return {{"a", d.a},
+            {"b", d.b},
+            {"mean_error", d.diff.mean_error},
+            {"rms_error", d.diff.rms_error},
+            {"max_error", d.diff.max_error},
+            {"max_error_pixel", {d.diff.max_x, d.diff.max_y}},
+            {"psnr_db", psnr},
+            {"exr", "diff_" + d.a + "_" + d.b + ".exr"}};
+}
+
 nlohmann::json to_json(const ModeErrors& e) {
     return {{"pixels", e.pixels},
             {"rmse_shader_subsurface", e.rmse_shader_subsurface},
@@ -56,6 +82,55 @@ nlohmann::json to_json(const ModeErrors& e) {
             {"relative_error_denoised", e.relative_denoised}};
 }
 }  // namespace
+
+ImageDiff image_diff(const Image& a, const Image& b, double peak) {
+    ImageDiff d;
+    const size_t n = size_t(std::min(a.width, b.width)) * std::min(a.height, b.height);
+    if (a.width != b.width || a.height != b.height || a.channels < 3 || b.channels < 3)
+        throw std::invalid_argument("image_diff: the images differ in size or have < 3 channels");
+    double sum = 0, sum2 = 0;
+    for (size_t p = 0; p < n; ++p)
+        for (int c = 0; c < 3; ++c) {
+            double e = std::abs(double(a.pixels[p * a.channels + c]) -
+                                double(b.pixels[p * b.channels + c]));
+            sum += e, sum2 += e * e;
+            if (e > d.max_error) {
+                d.max_error = e;
+                d.max_x = int(p % size_t(a.width));
+                d.max_y = int(p / size_t(a.width));
+            }
+        }
+    d.values = 3 * n;
+    if (d.values == 0) return d;
+    d.mean_error = sum / double(d.values);
+    d.rms_error = std::sqrt(sum2 / double(d.values));
+    d.psnr_db = d.rms_error > 0 ? 20 * std::log10(peak / d.rms_error)
+                                : std::numeric_limits<double>::infinity();
+    return d;
+}
+
+std::string noise_warning(const ModeErrors& e, int spp) {
+    if (e.noise_subsurface <= 0 || e.pixels == 0) return "";
+    const double hidden = e.rmse_shader_subsurface_denoised;
+    if (hidden > 0 && e.noise_subsurface <= 0.5 * hidden) return "";
+    char buf[512];
+    if (hidden > 0) {
+        double ratio = e.noise_subsurface / (0.5 * hidden);
+        long need = long(std::ceil(spp * ratio * ratio));
+        std::snprintf(buf, sizeof buf,
+                      "--spp %d is too low for 'sss noise' and 'rel-denois' to mean much: the "
+                      "subsurface noise (%.5f) is %.0f%% of the shader-subsurface difference it "
+                      "is removed from (%.5f); about --spp %ld would bring it to half",
+                      spp, e.noise_subsurface, 100 * e.noise_subsurface / hidden, hidden, need);
+    } else {
+        std::snprintf(buf, sizeof buf,
+                      "--spp %d is too low for 'sss noise' and 'rel-denois' to mean anything: "
+                      "the subsurface noise (%.5f) hides the whole shader-subsurface difference; "
+                      "try at least --spp %d",
+                      spp, e.noise_subsurface, 4 * std::max(1, spp));
+    }
+    return buf;
+}
 
 ModeErrors mode_errors(const Image& naive, const Image& shader, const Image& subsurface,
                        const Image* subsurface_repeat, int finger) {
@@ -117,6 +192,14 @@ CompareResult compare_modes(const Job& job_in, const std::string& dir,
     for (int f = 0; f < 5; ++f)
         result.per_finger[size_t(f)] = mode_errors(films[0], films[1], films[2], &films[3], f);
 
+    const int pairs[4][2] = {{0, 2}, {1, 2}, {0, 1}, {2, 3}};
+    for (const auto& pr : pairs) {
+        PairDiff d{names[pr[0]], names[pr[1]], image_diff(films[pr[0]], films[pr[1]])};
+        write_exr((fs::path(dir) / ("diff_" + d.a + "_" + d.b + ".exr")).string(),
+                  difference(films[pr[0]], films[pr[1]]));
+        result.diffs.push_back(std::move(d));
+    }
+
     Image err_shader = error_map(films[1], films[2]), err_naive = error_map(films[0], films[2]);
     write_png((fs::path(dir) / "error_shader_vs_subsurface.png").string(), err_shader);
     write_png((fs::path(dir) / "error_naive_vs_subsurface.png").string(), err_naive);
@@ -136,6 +219,8 @@ CompareResult compare_modes(const Job& job_in, const std::string& dir,
                     {"shader", result.seconds[1]},
                     {"subsurface", result.seconds[2]},
                     {"subsurface_seed2", result.seconds[3]}};
+    j["diffs"] = nlohmann::json::array();
+    for (const PairDiff& d : result.diffs) j["diffs"].push_back(to_json(d));
     j["spp"] = job_in.render.spp;
     j["seed"] = job_in.render.seed;
     write_text_file((fs::path(dir) / "compare.json").string(), j.dump(2) + "\n");

@@ -2,7 +2,9 @@
 // and subsurface modes of one job with the same seed and measures, over the skin pixels,
 // RMSE of each pair and the relative error RMSE(shader, subsurface) / RMSE(naive, subsurface)
 // (the paper's Figure 11 compares against the naive image the same way), overall and per
-// fingertip, with error maps (absolute RGB error x4) and a contact sheet.
+// fingertip, with error maps (absolute RGB error x4) and a contact sheet; and, like
+// `oiiotool --diff`, per pair of images the mean, RMS and maximum error and the PSNR over the
+// whole beauty, with the signed difference a − b written as EXR.
 #pragma once
 #include <array>
 #include <string>
@@ -29,11 +31,34 @@ struct ModeErrors {
     size_t pixels = 0;
 };
 
+/// `oiiotool --diff` figures of two beauty images over all pixels and the 3 RGB channels:
+/// mean |a − b|, RMS, maximum |a − b| and where, and PSNR = 20 log10(peak / RMS) in dB
+/// (+infinity for identical images).
+struct ImageDiff {
+    double mean_error = 0, rms_error = 0, max_error = 0, psnr_db = 0;
+    int max_x = 0, max_y = 0;
+    size_t values = 0;  // pixels x 3
+};
+ImageDiff image_diff(const Image& a, const Image& b, double peak = 1.0);
+
+/// One compared pair: the names of the two renders and their difference.
+struct PairDiff {
+    std::string a, b;
+    ImageDiff diff;
+};
+
+/// A warning when the subsurface noise is too large for the "sss noise" and "rel-denois"
+/// figures to mean anything at this spp (the noise is more than half of what it hides: the
+/// RMSE between shader and subsurface), with the spp that would bring it down to half
+/// (noise falls as 1/sqrt(spp)); empty when the noise is small enough.
+std::string noise_warning(const ModeErrors& e, int spp);
+
 struct CompareResult {
     FingerForces forces_n{};
     ModeErrors overall;
     std::array<ModeErrors, 5> per_finger;  // pixels whose finger AOV names that finger
     std::array<double, 4> seconds{};       // render time: naive, shader, subsurface, repeat
+    std::vector<PairDiff> diffs;           // naive-sss, shader-sss, naive-shader, sss-sss2
 };
 
 /// RMSE of the beauty between two films over pixels fully covered by the hand (A == 1),
@@ -43,7 +68,7 @@ ModeErrors mode_errors(const Image& naive, const Image& shader, const Image& sub
                        const Image* subsurface_repeat, int finger = -1);
 
 /// Renders the three modes of `job` (its forces) into `dir` and writes compare.json, error
-/// maps and a contact sheet there.
+/// maps, diff_<a>_<b>.exr (a − b, linear RGB) and a contact sheet there.
 CompareResult compare_modes(const Job& job, const std::string& dir, const RenderOptions& options);
 
 }  // namespace blanch

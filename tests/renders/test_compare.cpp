@@ -61,3 +61,46 @@ TEST(Compare, UncoveredPixelsAndOtherFingersAreLeftOut) {
     EXPECT_EQ(index.pixels, 1u);
     EXPECT_NEAR(index.rmse_naive_subsurface, std::sqrt(0.04 / 3), 1e-5);
 }
+
+// oiiotool --diff's figures against their closed forms on a known pair: two values changed
+// by +0.1 and −0.3 in a 4x4 image of 0.25.
+TEST(Compare, ImageDiffMatchesClosedForm) {
+    Image a(4, 4, 3), b(4, 4, 16);
+    for (float& v : a.pixels) v = 0.25f;
+    for (size_t p = 0; p < 16; ++p)
+        for (int c = 0; c < 3; ++c) b.pixels[p * 16 + c] = 0.25f;
+    b.pixels[(1 * 4 + 2) * 16 + 1] += 0.1f;  // pixel (2, 1), green
+    b.pixels[(3 * 4 + 0) * 16 + 0] -= 0.3f;  // pixel (0, 3), red
+    ImageDiff d = image_diff(a, b);
+    const double d1 = double(0.25f + 0.1f) - 0.25, d2 = 0.25 - double(0.25f - 0.3f);
+    EXPECT_EQ(d.values, 48u);
+    EXPECT_NEAR(d.mean_error, (d1 + d2) / 48, 1e-12);
+    EXPECT_NEAR(d.rms_error, std::sqrt((d1 * d1 + d2 * d2) / 48), 1e-12);
+    EXPECT_NEAR(d.max_error, d2, 1e-12);
+    EXPECT_EQ(d.max_x, 0);
+    EXPECT_EQ(d.max_y, 3);
+    EXPECT_NEAR(d.psnr_db, 20 * std::log10(1 / std::sqrt((d1 * d1 + d2 * d2) / 48)), 1e-9);
+    EXPECT_NEAR(image_diff(a, b, 2.0).psnr_db, d.psnr_db + 20 * std::log10(2.0), 1e-9);
+    ImageDiff same = image_diff(a, a);
+    EXPECT_EQ(same.max_error, 0);
+    EXPECT_TRUE(std::isinf(same.psnr_db) && same.psnr_db > 0);
+    EXPECT_THROW(image_diff(a, Image(3, 4, 3)), std::invalid_argument);
+}
+
+// The low-spp warning: silent when the noise is small against the difference it is removed
+// from, and naming a higher spp when it is not.
+TEST(Compare, NoiseWarningWhenSppIsTooLow) {
+    ModeErrors e;
+    e.pixels = 100;
+    e.noise_subsurface = 0.01;
+    e.rmse_shader_subsurface_denoised = 0.05;
+    EXPECT_EQ(noise_warning(e, 16), "");
+    e.noise_subsurface = 0.05;  // as large as the difference: 4x the allowed half
+    std::string w = noise_warning(e, 16);
+    EXPECT_NE(w.find("--spp 16 is too low"), std::string::npos) << w;
+    EXPECT_NE(w.find("--spp 64"), std::string::npos) << w;  // 16 * (0.05 / 0.025)^2
+    e.rmse_shader_subsurface_denoised = 0;                  // noise hides everything
+    EXPECT_NE(noise_warning(e, 8).find("--spp 32"), std::string::npos);
+    e.noise_subsurface = 0;  // no repeat render: nothing to say
+    EXPECT_EQ(noise_warning(e, 8), "");
+}
