@@ -27,6 +27,19 @@ inline std::vector<BxdfCase> bxdf_cases() {
     return cases;
 }
 
+/// The skin's subsurface-mode surface events (bsdf/subsurface_lobes.h). They are not ordinary
+/// reflection BxDFs (the entry transmits into the walk, the exit ignores wo and is not
+/// reciprocal on its own), so they join only the suites that apply to them: chi-square,
+/// weight = eval / pdf, energy.
+inline std::vector<BxdfCase> subsurface_cases() {
+    const Rgb skin(0.8f, 0.55f, 0.45f);
+    return {{"entry_skin_r20", SubsurfaceEntryBxDF{skin, 0.2f, 1.4f}},
+            {"entry_skin_r45", SubsurfaceEntryBxDF{skin, 0.45f, 1.4f}},
+            {"entry_white_r100_eta1.8", SubsurfaceEntryBxDF{Rgb(1.0f), 1.0f, 1.8f}},
+            {"exit_skin", SubsurfaceExitBxDF{skin, 1.4f}},
+            {"exit_white_eta1.8", SubsurfaceExitBxDF{Rgb(1.0f), 1.8f}}};
+}
+
 /// Incident directions (θ, φ): near-normal, 45°, 80°, and one below the surface.
 inline std::vector<Vec3> incident_directions() {
     return {spherical_direction(0.02, 0.3), spherical_direction(M_PI / 4, 1.1),

@@ -145,18 +145,21 @@ double integrate_cell(const Pdf& pdf, double n, double t0, double t1, double p0,
 /// ∫ pdf over cell (i, j) of an n_theta × n_phi grid on the sphere.
 template <class Pdf>
 double integrate_cell_ij(const Pdf& pdf, int i, int j, int n_theta, int n_phi, double n,
-                         int min_depth = 0) {
+                         int min_depth = 0, int max_depth = 9) {
     double dt = M_PI / n_theta, dp = 2 * M_PI / n_phi;
-    return integrate_cell(pdf, n, i * dt, (i + 1) * dt, j * dp, (j + 1) * dp, min_depth);
+    return integrate_cell(pdf, n, i * dt, (i + 1) * dt, j * dp, (j + 1) * dp, min_depth, 0, 1,
+                          max_depth);
 }
 
 /// ∫ pdf over each θ × φ cell of the sphere (row-major, θ outer); n sets the tolerance.
 template <class Pdf>
-std::vector<double> integrate_cells(const Pdf& pdf, int n_theta, int n_phi, double n = 1e6) {
+std::vector<double> integrate_cells(const Pdf& pdf, int n_theta, int n_phi, double n = 1e6,
+                                    int max_depth = 9) {
     std::vector<double> cells(size_t(n_theta) * n_phi);
     for (int i = 0; i < n_theta; ++i)
         for (int j = 0; j < n_phi; ++j)
-            cells[size_t(i) * n_phi + j] = integrate_cell_ij(pdf, i, j, n_theta, n_phi, n);
+            cells[size_t(i) * n_phi + j] =
+                integrate_cell_ij(pdf, i, j, n_theta, n_phi, n, 0, max_depth);
     return cells;
 }
 
@@ -165,6 +168,11 @@ struct Chi2Options {
     int n_samples = 1000000;
     uint64_t seed = 7;
     double min_expected = 5;
+    /// Cap on the quadrature's cell splits. A pdf with jumps across cells (a piecewise-constant
+    /// map) refines every cell a jump crosses down to the cap; its error there is about
+    /// jump × cell / 2^depth, so 6 keeps the χ² bias far below its spread at an eighth of 9's
+    /// cost.
+    int max_depth = 9;
 };
 
 struct Chi2Result {
@@ -176,15 +184,20 @@ struct Chi2Result {
     std::string message;
 };
 
-/// sample(u1, u2) -> std::optional<Vec3> (unit direction); pdf(Vec3) -> float.
-template <class Sample, class Pdf>
-Chi2Result chi2_test(const Sample& sample, const Pdf& pdf, const Chi2Options& o = {}) {
-    Chi2Result r;
-    std::ostringstream msg;
-    const int n_cells = o.n_theta * o.n_phi;
-    std::vector<double> observed(n_cells, 0.0);
-    Pcg32 rng(o.seed);
+/// Histogram of one run of n samples over the θ × φ grid.
+struct Chi2Histogram {
+    std::vector<double> observed;
     int produced = 0;
+    bool sample_error = false;
+    std::string message;
+};
+
+template <class Sample>
+Chi2Histogram chi2_histogram(const Sample& sample, const Chi2Options& o, uint64_t seed) {
+    Chi2Histogram h;
+    std::ostringstream msg;
+    h.observed.assign(size_t(o.n_theta) * o.n_phi, 0.0);
+    Pcg32 rng(seed);
     for (int s = 0; s < o.n_samples; ++s) {
         float u1 = rng.next_float();
         Vec2 u2(rng.next_float(), rng.next_float());
@@ -192,67 +205,111 @@ Chi2Result chi2_test(const Sample& sample, const Pdf& pdf, const Chi2Options& o 
         if (!w) continue;
         double len = length(*w);
         if (!is_finite(*w) || std::abs(len - 1) > 1e-3) {
-            if (!r.sample_error) msg << "bad sample direction (length " << len << "); ";
-            r.sample_error = true;
+            if (!h.sample_error) msg << "bad sample direction (length " << len << "); ";
+            h.sample_error = true;
             continue;
         }
-        ++produced;
-        double theta = std::acos(std::clamp(double(w->z), -1.0, 1.0));
-        double phi = std::atan2(double(w->y), double(w->x));
-        if (phi < 0) phi += 2 * M_PI;
-        int i = std::min(int(theta / M_PI * o.n_theta), o.n_theta - 1);
-        int j = std::min(int(phi / (2 * M_PI) * o.n_phi), o.n_phi - 1);
-        observed[size_t(i) * o.n_phi + j] += 1;
+        ++h.produced;
+        float theta = std::acos(std::clamp(w->z, -1.0f, 1.0f));
+        float phi = std::atan2(w->y, w->x);
+        if (phi < 0) phi += float(2 * M_PI);
+        int i = std::clamp(int(theta * float(M_1_PI) * float(o.n_theta)), 0, o.n_theta - 1);
+        int j = std::clamp(int(phi * float(0.5 * M_1_PI) * float(o.n_phi)), 0, o.n_phi - 1);
+        h.observed[size_t(i) * o.n_phi + j] += 1;
     }
-    r.sample_fraction = double(produced) / o.n_samples;
+    h.message = msg.str();
+    return h;
+}
 
-    std::vector<double> expected = integrate_cells(pdf, o.n_theta, o.n_phi, o.n_samples);
+/// The seed of run `run` (0-based) of a multi-run test; run 0 uses o.seed itself.
+inline uint64_t chi2_run_seed(const Chi2Options& o, int run) {
+    return run == 0 ? o.seed : hash_ints(o.seed, uint64_t(run));
+}
+
+/// χ² of `runs` independent histograms (seeds chi2_run_seed) against one set of expected
+/// counts, as pbrt-v4's CHI2_RUNS: the pdf is integrated once, each run is judged alone.
+/// sample(u1, u2) -> std::optional<Vec3> (unit direction); pdf(Vec3) -> float.
+template <class Sample, class Pdf>
+std::vector<Chi2Result> chi2_test_runs(const Sample& sample, const Pdf& pdf, const Chi2Options& o,
+                                       int runs) {
+    const int n_cells = o.n_theta * o.n_phi;
+    std::vector<Chi2Histogram> hist;
+    for (int run = 0; run < runs; ++run)
+        hist.push_back(chi2_histogram(sample, o, chi2_run_seed(o, run)));
+
+    std::vector<double> expected =
+        integrate_cells(pdf, o.n_theta, o.n_phi, o.n_samples, o.max_depth);
     // Quadrature can step over a lobe narrower than its grid. Where the counts disagree,
     // integrate again with a forced finer grid: if the pdf is right this finds the lobe,
     // if it is wrong the disagreement stays (the test only spends effort there).
     for (int pass = 1; pass <= 2; ++pass) {
         for (int k = 0; k < n_cells; ++k) {
-            double e = expected[k] * o.n_samples, ob = observed[k];
-            if ((ob - e) * (ob - e) <= 16 * (e + 1)) continue;
+            double e = expected[k] * o.n_samples;
+            bool disagree = false;
+            for (const Chi2Histogram& h : hist) {
+                double ob = h.observed[size_t(k)];
+                disagree = disagree || (ob - e) * (ob - e) > 16 * (e + 1);
+            }
+            if (!disagree) continue;
             expected[k] = integrate_cell_ij(pdf, k / o.n_phi, k % o.n_phi, o.n_theta, o.n_phi,
-                                            o.n_samples, 2 * pass);
+                                            o.n_samples, 2 * pass, std::max(o.max_depth, 2 * pass));
         }
     }
-    r.pdf_integral = std::accumulate(expected.begin(), expected.end(), 0.0);
+    const double pdf_integral = std::accumulate(expected.begin(), expected.end(), 0.0);
     for (double& e : expected) e *= o.n_samples;
-
     std::vector<int> order(n_cells);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return expected[a] < expected[b]; });
-    double pooled_obs = 0, pooled_exp = 0;
-    for (int k : order) {
-        double e = expected[k], ob = observed[k];
-        if (e == 0) {
-            if (ob > o.n_samples * 1e-5) {
-                msg << ob << " samples in cell " << k << " where the pdf is 0; ";
-                r.sample_error = true;
+
+    std::vector<Chi2Result> results;
+    for (int run = 0; run < runs; ++run) {
+        const Chi2Histogram& h = hist[size_t(run)];
+        Chi2Result r;
+        std::ostringstream msg;
+        msg << "run " << run << " (seed " << chi2_run_seed(o, run) << "): " << h.message;
+        r.sample_error = h.sample_error;
+        r.sample_fraction = double(h.produced) / o.n_samples;
+        r.pdf_integral = pdf_integral;
+        double pooled_obs = 0, pooled_exp = 0;
+        for (int k : order) {
+            double e = expected[k], ob = h.observed[size_t(k)];
+            if (e == 0) {
+                if (ob > o.n_samples * 1e-5) {
+                    msg << ob << " samples in cell " << k << " where the pdf is 0; ";
+                    r.sample_error = true;
+                }
+                pooled_obs += ob;
+            } else if (e < o.min_expected || (pooled_exp > 0 && pooled_exp < o.min_expected)) {
+                pooled_obs += ob;
+                pooled_exp += e;
+            } else {
+                r.chi2 += (ob - e) * (ob - e) / e;
+                ++r.dof;
             }
-            pooled_obs += ob;
-        } else if (e < o.min_expected || (pooled_exp > 0 && pooled_exp < o.min_expected)) {
-            pooled_obs += ob;
-            pooled_exp += e;
-        } else {
-            r.chi2 += (ob - e) * (ob - e) / e;
-            ++r.dof;
         }
+        if (pooled_exp > 0) {
+            r.chi2 += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp;
+            ++r.dof;
+        } else if (pooled_obs > o.n_samples * 1e-5) {
+            r.sample_error = true;
+        }
+        r.dof -= 1;
+        r.p_value = r.dof > 0 ? chi2_p_value(r.chi2, r.dof) : 1.0;
+        msg << "chi2 = " << r.chi2 << ", dof = " << r.dof << ", p = " << r.p_value
+            << ", pdf integral = " << r.pdf_integral << ", sample fraction = " << r.sample_fraction;
+        r.message = msg.str();
+        results.push_back(r);
     }
-    if (pooled_exp > 0) {
-        r.chi2 += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp;
-        ++r.dof;
-    } else if (pooled_obs > o.n_samples * 1e-5) {
-        r.sample_error = true;
-    }
-    r.dof -= 1;
-    r.p_value = r.dof > 0 ? chi2_p_value(r.chi2, r.dof) : 1.0;
-    msg << "chi2 = " << r.chi2 << ", dof = " << r.dof << ", p = " << r.p_value
-        << ", pdf integral = " << r.pdf_integral << ", sample fraction = " << r.sample_fraction;
-    r.message = msg.str();
-    return r;
+    return results;
 }
+
+/// One run (seed o.seed).
+template <class Sample, class Pdf>
+Chi2Result chi2_test(const Sample& sample, const Pdf& pdf, const Chi2Options& o = {}) {
+    return chi2_test_runs(sample, pdf, o, 1)[0];
+}
+
+/// pbrt-v4's CHI2_RUNS: every case is tested on five independent sample sets.
+constexpr int kChi2Runs = 5;
 
 }  // namespace blanch::test

@@ -170,3 +170,106 @@ TEST(Bxdf, NoNanAtDegenerateDirections) {
         }
     }
 }
+
+// ---- the subsurface lobes (bsdf/subsurface_lobes.h) ------------------------------------------
+
+// F_dr(η) = 2 ∫₀¹ F(μ) μ dμ by Simpson on 20 000 panels, from the exact Fresnel equations
+// (fresnel_dielectric is checked against them in test_fresnel.cpp): independent of the
+// d'Eon–Irving fit the lobes use.
+static double fdr_by_quadrature(double eta) {
+    const int n = 20000;
+    double sum = 0;
+    for (int i = 0; i <= n; ++i) {
+        double mu = double(i) / n, w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+        sum += w * fresnel_dielectric(float(mu), float(eta)) * mu;
+    }
+    return 2 * sum / (3.0 * n);
+}
+
+// Weight = eval / pdf for the entry's coat reflections and the exit lobe. The entry's
+// transmitted samples are not seen by eval (the integrator hands them to the walk), so their
+// weight is checked against the lobe the header describes: energy 1 − F(cos θo), spread as
+// |cos θi| / π below the surface, i.e. weight (1 − F) |cos θi| / (π pdf) = 1.
+// Catches: a transmission weight of 1 − F (F counted twice, once in the pick), a pdf that
+// leaves out the pick probability, an exit weight that leaves out (1 − F(cos θi)).
+TEST(Bxdf, SubsurfaceLobesWeightIsEvalOverPdf) {
+    Pcg32 rng(13);
+    for (const BxdfCase& c : subsurface_cases()) {
+        bool entry = std::holds_alternative<SubsurfaceEntryBxDF>(c.bxdf);
+        float eta = entry ? std::get<SubsurfaceEntryBxDF>(c.bxdf).eta
+                          : std::get<SubsurfaceExitBxDF>(c.bxdf).eta;
+        int reflected = 0, transmitted = 0;
+        for (int i = 0; i < 20000; ++i) {
+            Vec3 wo = sample_uniform_sphere(Vec2(rng.next_float(), rng.next_float()));
+            float u1 = rng.next_float();
+            auto s = sample(c.bxdf, wo, u1, Vec2(rng.next_float(), rng.next_float()));
+            if (entry && wo.z <= 0) {
+                ASSERT_FALSE(s) << c.name << ": light arriving from inside is not an entry";
+                continue;
+            }
+            if (!s) continue;
+            ASSERT_NEAR(length(s->wi), 1.0f, 1e-4f) << c.name;
+            float p = pdf(c.bxdf, wo, s->wi);
+            ASSERT_GT(p, 0.0f) << c.name;
+            ASSERT_NEAR(s->pdf, p, 1e-4f * p) << c.name;
+            Rgb f = eval(c.bxdf, wo, s->wi);
+            if (s->wi.z < 0) {
+                ASSERT_TRUE(entry) << c.name << ": the exit lobe only leaves the surface";
+                ++transmitted;
+                ASSERT_EQ(f, Rgb(0.0f)) << c.name;
+                f = Rgb((1 - fresnel_dielectric(wo.z, eta)) * -s->wi.z * kInvPi);
+            } else {
+                ++reflected;
+            }
+            for (int k = 0; k < 3; ++k)
+                ASSERT_NEAR(s->weight[k], f[k] / p, 2e-4f * std::max(1.0f, f[k] / p))
+                    << c.name << " channel " << k << " wi.z " << s->wi.z;
+        }
+        EXPECT_GT(reflected, 1000) << c.name;
+        if (entry) {
+            EXPECT_GT(transmitted, 5000) << c.name;
+        }
+    }
+}
+
+// Energy of the lobes, against closed forms. Entry: everything the coat does not reflect
+// enters, so the transmitted weight sums to exactly 1 − F(cos θo) and the total stays ≤ 1.
+// Exit: light that reached the surface from inside leaves with the internal-reflection series
+// summed, albedo (1 − F_dr,int) / (1 − ρ F_dr,int) (1 for ρ = 1: a walk that absorbs nothing
+// loses nothing at the boundary), with F_dr,int = 1 − (1 − F_dr,ext)/η² from quadrature.
+// Catches: the exit scale without η² (albedo ×η²) or without the (1 − ρ F_dr,int) series, a
+// transmission pick that is not 1 − F(cos θo).
+TEST(Bxdf, SubsurfaceLobesConserveEnergyExactly) {
+    for (const BxdfCase& c : subsurface_cases()) {
+        for (Vec3 wo : incident_directions()) {
+            Pcg32 rng(17);
+            const int n = 200000;
+            double total[3] = {0, 0, 0}, through = 0;
+            for (int i = 0; i < n; ++i) {
+                float u1 = rng.next_float();
+                auto s = sample(c.bxdf, wo, u1, Vec2(rng.next_float(), rng.next_float()));
+                if (!s) continue;
+                for (int k = 0; k < 3; ++k) total[k] += s->weight[k] / n;
+                if (s->wi.z < 0) through += s->weight.x / n;
+            }
+            for (int k = 0; k < 3; ++k) EXPECT_LE(total[k], 1.01) << c.name << " cos θo " << wo.z;
+            if (const auto* e = std::get_if<SubsurfaceEntryBxDF>(&c.bxdf)) {
+                if (wo.z <= 0) continue;
+                // Binomial: the pick is the only randomness of the transmitted weight.
+                double t = 1 - fresnel_dielectric(wo.z, e->eta);
+                EXPECT_NEAR(through, t, 4 * std::sqrt(t * (1 - t) / n) + 1e-6) << c.name;
+                EXPECT_GE(total[0], through) << c.name;
+            } else {
+                const auto& x = std::get<SubsurfaceExitBxDF>(c.bxdf);
+                double fdr_int = 1 - (1 - fdr_by_quadrature(x.eta)) / (double(x.eta) * x.eta);
+                for (int k = 0; k < 3; ++k) {
+                    double rho = x.albedo[k];
+                    double expected = (1 - fdr_int) / (1 - rho * fdr_int);
+                    // The lobe's F_dr is a fit good to ~1e-3; the weight varies by < 1 %.
+                    EXPECT_NEAR(total[k], expected, 3e-3 * expected)
+                        << c.name << " channel " << k << " cos θo " << wo.z;
+                }
+            }
+        }
+    }
+}

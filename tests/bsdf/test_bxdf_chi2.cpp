@@ -1,5 +1,13 @@
 // Chi-square goodness of fit of every BxDF's sample() against its pdf(), at roughnesses
-// 0.05..1 and several incident angles (including one below the surface, for two-sidedness).
+// 0.05..1 and several incident angles (including one below the surface, for two-sidedness):
+// every case of bxdf_cases() (the white ones too: their lobe probabilities differ) and the
+// subsurface entry and exit lobes, each on five independent sample sets (pbrt-v4's
+// CHI2_RUNS), Šidák-corrected over cases × runs. The entry lobe's transmitted samples lie
+// below the surface, so its histogram covers the whole sphere.
+// Catches (docs/testing.md): a pdf that disagrees with its sampler anywhere a cell can see,
+// e.g. the entry lobe's transmission pdf written as cosine_hemisphere_pdf(wi.z) (0 below),
+// the coat probability dropped from the mixture pdf, a visible-normal pdf without its
+// 1/(4 wo·h) Jacobian.
 #include <gtest/gtest.h>
 
 #include "tests/bsdf/bxdf_cases.h"
@@ -18,10 +26,19 @@ struct Chi2Case {
 std::vector<Chi2Case> chi2_cases() {
     std::vector<Chi2Case> out;
     std::vector<Vec3> dirs = incident_directions();
-    for (const BxdfCase& c : bxdf_cases()) {
-        if (c.name == "lambert_white" || c.name.rfind("coated_white", 0) == 0) continue;
-        for (size_t i = 0; i < dirs.size(); ++i)
+    std::vector<BxdfCase> cases = bxdf_cases();
+    for (const BxdfCase& c : subsurface_cases()) cases.push_back(c);
+    for (const BxdfCase& c : cases) {
+        // The white cases sample as the skin ones do but for the coat probability, and the
+        // exit lobe ignores wo: they run at near-normal and grazing incidence only (the
+        // exit above and below), which keeps the suite's time in bounds.
+        bool white = c.name.find("white") != std::string::npos;
+        bool exit_lobe = std::holds_alternative<SubsurfaceExitBxDF>(c.bxdf);
+        for (size_t i = 0; i < dirs.size(); ++i) {
+            if (white && !exit_lobe && i != 0 && i != 2) continue;
+            if (exit_lobe && i != 1 && i != 3) continue;
             out.push_back({c.name + "_wo" + std::to_string(i), c.bxdf, dirs[i]});
+        }
     }
     return out;
 }
@@ -34,17 +51,18 @@ class BxdfChi2 : public ::testing::TestWithParam<Chi2Case> {};
 
 TEST_P(BxdfChi2, SamplingMatchesPdf) {
     const Chi2Case& c = GetParam();
-    static const double alpha = sidak_alpha(0.01, int(chi2_cases().size()));
+    static const double alpha = sidak_alpha(0.01, int(chi2_cases().size()) * kChi2Runs);
     auto sampler = [&](float u1, Vec2 u2) -> std::optional<Vec3> {
         auto s = sample(c.bxdf, c.wo, u1, u2);
         return s ? std::optional<Vec3>(s->wi) : std::nullopt;
     };
     auto density = [&](Vec3 wi) { return pdf(c.bxdf, c.wo, wi); };
-    Chi2Result r = chi2_test(sampler, density);
-    EXPECT_FALSE(r.sample_error) << r.message;
-    EXPECT_GT(r.p_value, alpha) << r.message;
-    // The pdf integrates to the probability that sample() returns a direction.
-    EXPECT_NEAR(r.pdf_integral, r.sample_fraction, 3e-3) << r.message;
+    for (const Chi2Result& r : chi2_test_runs(sampler, density, Chi2Options{}, kChi2Runs)) {
+        EXPECT_FALSE(r.sample_error) << r.message;
+        EXPECT_GT(r.p_value, alpha) << r.message;
+        // The pdf integrates to the probability that sample() returns a direction.
+        EXPECT_NEAR(r.pdf_integral, r.sample_fraction, 3e-3) << r.message;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BxdfChi2, ::testing::ValuesIn(chi2_cases()),
