@@ -119,17 +119,24 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
         count(stats, &WalkStats::rejected);
         return std::nullopt;
     }
-    // The first flight starts ON the surface, but rays must start a little below it
-    // (offset_ray_origin's depth eps). Starting the whole flight eps deep darkens the
-    // reflectance by about σt·eps (1 % in blue for skin at 0.5 m from the origin), so the
-    // flight is measured from entry_p and only the part deeper than eps is traced, from the
-    // point of the true ray at depth eps. For grazing entry that point is capped at 10 eps
-    // along the ray and pushed to depth eps, so no traced origin is ever outside.
+    // The walk starts ON the surface, but rays must start a little below it
+    // (offset_ray_origin's depth eps), and scattering points within float error of a surface
+    // could round to its outside. Moving such points eps deep darkens the reflectance by about
+    // σt·eps (1 % in blue for skin at 0.5 m from the origin, 10 % at 30 m). So the walk keeps
+    // its true position x and, while x lies in the skin layer less than eps below a surface
+    // plane (the entry itself; scattering points that land there, below the plane of the
+    // surface their flight's ray saw), traces each flight from x pushed to depth eps along
+    // the plane's inward normal and corrects the hit distance to the true ray's: for a hit on
+    // a plane with normal m, s = t − Δ (l·m)/(w·m), l the layer's outward normal and
+    // Δ = eps − depth (exact for flat triangles). Correcting only the first flight and
+    // pushing points near exits eps deep (as before) left a bias growing with the distance
+    // from the origin: RandomWalk.FiniteSlabFarFromOriginMatchesAnalogReference.
     Vec3 n = normalize(entry.ng_outward);
-    float cos_in = -dot(dir_inside, n);
     float eps = length(offset_ray_origin(entry_p, n, dir_inside) - entry_p);
-    float skipped = std::min(eps / cos_in, 10 * eps);
-    Vec3 x = entry_p + dir_inside * skipped - n * std::max(0.0f, eps - cos_in * skipped);
+    Vec3 x = entry_p;
+    bool in_layer = true;
+    Vec3 layer_n = n;       // outward normal of the layer's plane while in_layer
+    float layer_depth = 0;  // true depth of x below that plane while in_layer
     Vec3 w = dir_inside;
     Rgb throughput(1.0f);
 
@@ -176,25 +183,25 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
         int c = pick_channel(pdf, rng.next_float());
         // 1 − u ∈ (0, 1], so the log is finite; σt_c = 0 gives t = ∞, a certain exit.
         float t = -std::log(1.0f - rng.next_float()) / (sigma_t[c] * stretch);
-        // Only the first flight has an untraced head of length `skipped` (see above).
-        float head = bounces == 0 ? skipped : 0.0f;
-
         // Flights trace only as far as the sampled distance (plus a float-error margin): most
         // end inside it, and a short ray is far cheaper than a closest hit over the whole mesh.
-        float reach = t - head;
+        // From the skin layer the traced ray is displaced by Δ, so it is traced to the end.
+        const float shift = in_layer ? eps - layer_depth : 0.0f;
         float margin = 4 * eps;
         SurfaceHit hit;
-        bool surface = false;
-        if (stats && reach > 0) ++stats->flights;
-        if (reach > 0) {
-            Ray ray{x, w};
-            ray.tmax = reach + margin;
-            surface = scene.intersect(ray, &hit);
+        if (stats) ++stats->flights;
+        Ray ray{in_layer ? x - layer_n * shift : x, w};
+        if (!in_layer) ray.tmax = t + margin;
+        bool surface = scene.intersect(ray, &hit);
+        float s_hit = surface ? hit.t : 0.0f;  // the true ray's distance to the hit
+        if (surface && in_layer) {
+            float wm = dot(w, hit.ng);
+            s_hit = std::max(0.0f, hit.t - (wm != 0 ? shift * dot(layer_n, hit.ng) / wm : 0.0f));
         }
 
-        if (surface && t >= head + hit.t) {
+        if (surface && t >= s_hit) {
             // The flight reaches the surface: probability Tr_c(s) for channel c.
-            float s = head + hit.t;
+            float s = s_hit;
             Rgb tr, q;
             if (bounces > 0) {
                 Transmittances ts = transmittances(sigma_t, s, mu_over_nu0, w_backward > 0);
@@ -264,19 +271,23 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             count(stats, &WalkStats::max_bounces);
             return std::nullopt;
         }
-        if (t < head) {
-            // Inside the entry's skin layer: the true point, pushed down to depth eps.
-            x = entry_p + w * t - n * (eps - cos_in * t);
-        } else {
-            // A scattering point within float error of the exit surface could round to its
-            // outside, from where the next flight would find no surface; pull it just inside.
-            float d = t - head;
-            if (surface) {
-                Vec3 inside = offset_ray_origin(hit.p, hit.ng, -w);
-                x = (hit.t - d) < length(inside - hit.p) ? inside : x + w * d;
-            } else {
-                x = x + w * d;
-            }
+        // The true scattering point. It is in a layer if it lies less than eps below the plane
+        // of the surface this flight's ray saw beyond it, or, from a layer, below that
+        // layer's plane.
+        x = x + w * t;
+        float below_hit = 0;
+        Vec3 hit_out(0.0f);
+        if (surface) {
+            hit_out = dot(hit.ng, w) >= 0 ? hit.ng : -hit.ng;
+            below_hit = (s_hit - t) * dot(w, hit_out);
+        }
+        if (surface && below_hit < eps) {
+            in_layer = true;
+            layer_n = hit_out;
+            layer_depth = std::max(0.0f, below_hit);
+        } else if (in_layer) {
+            layer_depth = std::max(0.0f, layer_depth - dot(w, layer_n) * t);
+            in_layer = layer_depth < eps;
         }
         if (!(x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x && x.y <= hi.y &&
               x.z <= hi.z)) {

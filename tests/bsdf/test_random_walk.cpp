@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "bsdf/albedo_inversion.h"
+#include "bsdf/coated_diffuse.h"
 #include "bsdf/random_walk.h"
+#include "bsdf/subsurface_lobes.h"
 #include "core/frame.h"
 #include "core/sampling.h"
 #include "core/standard_error.h"
@@ -577,4 +579,146 @@ TEST(RandomWalk, DeterministicAndBounceCapCounted) {
     EXPECT_FALSE(random_walk(thick_slab(), WalkEntry{kTop, kUp, kUp}, c.sigma_s, c.sigma_t, rng,
                              256, &stats));
     EXPECT_EQ(stats.rejected, 1u);
+}
+
+// ---- independent references ----------------------------------------------------------------
+
+namespace {
+
+// Brute-force reference for an index-matched, laterally infinite, homogeneous isotropic slab
+// of optical thickness tau = σt h and single-scattering albedo a, lit diffusely from above:
+// analog Monte Carlo in the depth coordinate alone (no mesh, no guiding, no MIS, no
+// roulette: free flights −ln(u)/σt, scatter with probability a, absorb otherwise).
+// Returns the reflected and transmitted fractions and their standard errors.
+struct SlabReference {
+    double R, T, sd_R, sd_T;
+};
+SlabReference analog_slab(double tau, double a, int n, uint64_t seed) {
+    Pcg32 rng(seed);
+    int reflected = 0, transmitted = 0;
+    for (int i = 0; i < n; ++i) {
+        double z = 0;                                           // optical depth below the top face
+        double mu = std::sqrt(1.0 - double(rng.next_float()));  // cosine-weighted, downward
+        for (;;) {
+            z += mu * -std::log(1.0 - double(rng.next_float()));
+            if (z <= 0) {
+                ++reflected;
+                break;
+            }
+            if (z >= tau) {
+                ++transmitted;
+                break;
+            }
+            if (double(rng.next_float()) >= a) break;  // absorbed
+            mu = 2 * double(rng.next_float()) - 1;     // isotropic: μ uniform on [−1, 1]
+        }
+    }
+    double R = double(reflected) / n, T = double(transmitted) / n;
+    return {R, T, std::sqrt(R * (1 - R) / n), std::sqrt(T * (1 - T) / n)};
+}
+
+}  // namespace
+
+// A 1.5 mm slab with a different albedo per channel (optical thickness 1.5, 4.3 and 7.5 in
+// R, G, B), its top face 10 m from the origin, against the analog reference above: reflectance
+// and transmittance per channel within four standard errors. There the ray offset eps is
+// 3.1e-5 m, σt eps = 0.16 in blue, so a walk that moves points near a surface eps deep
+// reflects too little. This test found such a bias in the walk as it was (first flight
+// corrected, scattering points in the entry layer and near exits pushed eps deep): blue R
+// 3.8 % low at 10 m (0.385 against 0.4016; 1.5 % at 7.6 m, 10.6 % at 30 m), now fixed in
+// bsdf/random_walk.cpp (the skin layer).
+// Catches: that bias and the older first-flight one; channel mix-ups in the spectral MIS (σt
+// of one channel with the probability of another); a guided or roulette step that is not
+// unbiased.
+TEST(RandomWalk, FiniteSlabFarFromOriginMatchesAnalogReference) {
+    const Rgb A(0.85f, 0.6f, 0.4f);
+    SubsurfaceCoefficients c = coefficients_from_albedo(A, kSkinMfpMm);
+    const float h = 1.5e-3f;
+    const Vec3 centre(6.2f, -5.4f, 10.0f);
+    EmbreeScene slab(make_box(centre - Vec3(0.1f, 0.1f, h / 2), centre + Vec3(0.1f, 0.1f, h / 2)));
+    Tally t = run_walks(
+        slab, centre + Vec3(0, 0, h / 2), kUp, c, 60000, 71,
+        [](Pcg32& rng) { return cosine_inward(kUp, rng); }, 4096);
+    EXPECT_EQ(t.stats.leaked, 0u);
+    Rgb R = t.mean_reflected(), T = t.mean_transmitted();
+    Rgb sR = t.reflected_sd(), sT = t.transmitted_sd();
+    for (int k = 0; k < 3; ++k) {
+        SlabReference ref =
+            analog_slab(double(c.sigma_t[k]) * h, double(c.sigma_s[k]) / double(c.sigma_t[k]),
+                        1000000, 101 + uint64_t(k));
+        std::printf(
+            "  channel %d (τ = %.2f): R %.4f ± %.4f (reference %.4f ± %.4f), "
+            "T %.4f ± %.4f (reference %.4f ± %.4f)\n",
+            k, c.sigma_t[k] * h, R[k], sR[k], ref.R, ref.sd_R, T[k], sT[k], ref.T, ref.sd_T);
+        EXPECT_NEAR(R[k], ref.R, 4 * std::hypot(double(sR[k]), ref.sd_R)) << "channel " << k;
+        EXPECT_NEAR(T[k], ref.T, 4 * std::hypot(double(sT[k]), ref.sd_T) + 1e-5) << "channel " << k;
+    }
+}
+
+// The header's claim (bsdf/subsurface_lobes.h): on a thick flat slab the entry lobe, the walk
+// and the exit lobe together reproduce the shader mode's coated-diffuse lobe in expectation.
+// Per incident angle, the reflected weight binned by cos θ of the outgoing direction (four
+// bands) is estimated both ways: entry sample → (coat reflection | walk in the thick slab
+// with the walk's own coefficients for albedo A → exit sample), against CoatedDiffuseBxDF
+// with base A. Non-grey A; tolerance four standard errors plus the albedo inversion's own
+// 0.25 % (FittedForDiffuseIlluminationOfAHalfSpace).
+// Catches: an exit or entry lobe whose Fresnel factor, η² or internal-reflection series
+// differs from the coated lobe's; entry directions that are not cosine-distributed (the
+// inversion's boundary condition), which changes what the walk returns.
+TEST(SubsurfaceLobes, ThickSlabReproducesTheCoatedDiffuseLobe) {
+    const Rgb A(0.8f, 0.55f, 0.3f);
+    const float roughness = 0.45f, eta = 1.4f;
+    SubsurfaceCoefficients c = coefficients_from_albedo(A, kSkinMfpMm);
+    SubsurfaceEntryBxDF entry{A, roughness, eta, c.sigma_s, c.sigma_t};
+    SubsurfaceExitBxDF exit{A, eta};
+    CoatedDiffuseBxDF coated{A, roughness, eta};
+    constexpr int kBands = 4;
+    auto band = [](float mu) { return std::clamp(int(mu * kBands), 0, kBands - 1); };
+    for (float deg : {10.0f, 50.0f, 75.0f}) {
+        Vec3 wo(std::sin(deg * kPi / 180), 0, std::cos(deg * kPi / 180));
+        const int n = 12000;
+        std::array<Rgb, kBands> sum_s{}, sum2_s{}, sum_c{}, sum2_c{};
+        for (int i = 0; i < n; ++i) {
+            Pcg32 rng(hash_ints(61, i, int(deg)));
+            float u1 = rng.next_float();
+            auto s = entry.sample(wo, u1, Vec2(rng.next_float(), rng.next_float()));
+            Rgb w(0.0f);
+            int b = 0;
+            if (s && s->wi.z > 0) {
+                w = s->weight;
+                b = band(s->wi.z);
+            } else if (s) {
+                auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, s->wi),
+                                     c.sigma_s, c.sigma_t, rng, 4096);
+                if (r && r->ng.z > 0.5f) {
+                    float v1 = rng.next_float();
+                    auto e = exit.sample(wo, v1, Vec2(rng.next_float(), rng.next_float()));
+                    if (e) {
+                        w = s->weight * r->weight * e->weight;
+                        b = band(e->wi.z);
+                    }
+                }
+            }
+            sum_s[size_t(b)] += w;
+            sum2_s[size_t(b)] += w * w;
+            float v1 = rng.next_float();
+            auto d = coated.sample(wo, v1, Vec2(rng.next_float(), rng.next_float()));
+            if (d) {
+                sum_c[size_t(band(d->wi.z))] += d->weight;
+                sum2_c[size_t(band(d->wi.z))] += d->weight * d->weight;
+            }
+        }
+        for (int b = 0; b < kBands; ++b) {
+            Rgb ms = sum_s[size_t(b)] / float(n), mc = sum_c[size_t(b)] / float(n);
+            Rgb es = standard_error(sum_s[size_t(b)], sum2_s[size_t(b)], float(n));
+            Rgb ec = standard_error(sum_c[size_t(b)], sum2_c[size_t(b)], float(n));
+            std::printf(
+                "  θo %2.0f°, cos θi in [%.2f, %.2f): subsurface %.4f %.4f %.4f, "
+                "coated %.4f %.4f %.4f\n",
+                deg, float(b) / kBands, float(b + 1) / kBands, ms.x, ms.y, ms.z, mc.x, mc.y, mc.z);
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(ms[k], mc[k], 4 * std::hypot(es[k], ec[k]) + 0.0025 * mc[k])
+                    << "θo " << deg << " band " << b << " channel " << k;
+        }
+    }
 }
