@@ -91,3 +91,40 @@ TEST(Spline, RefusesRepeatedOrTooFewCentres) {
     EXPECT_THROW(PolyharmonicSpline::fit({1.0}, {2.0}), std::invalid_argument);
     EXPECT_THROW(PolyharmonicSpline::fit({0.0, 1.0, 1.0}, {0, 1, 2}), std::invalid_argument);
 }
+
+// An independent reference: three centres x = 0, 1, 3 solved by hand. The side conditions
+// Σw = 0 and Σw·x = 0 leave w = c (2, −3, 1). With φ(1) = 0, φ(2) = 4 ln 2, φ(3) = 9 ln 3 the
+// three interpolation equations are
+//   y0 = 9c ln 3 + a,   y1 = 4c ln 2 + a + b,   y2 = c (18 ln 3 − 12 ln 2) + a + 3b,
+// whence c = (2 y0 − 3 y1 + y2) / (12 ln(27/4)), a = y0 − 9c ln 3, b = y1 − y0 − c (4 ln 2 −
+// 9 ln 3), and between the centres y(2) = 8c ln 2 + a + 2b. The centres are given unsorted.
+// Catches: a wrong kernel (r ln r, log10, r² ln r²), a missing or wrong side condition
+// (e.g. Σw·x² in place of Σw·x), an affine term dropped, weights returned in input order
+// instead of sorted centre order.
+TEST(Spline, MatchesAHandSolvedThreePointSystem) {
+    const double y0 = 0.2, y1 = -1.0, y2 = -1.6;
+    PolyharmonicSpline s = PolyharmonicSpline::fit({3.0, 0.0, 1.0}, {y2, y0, y1});
+    const double l2 = std::log(2.0), l3 = std::log(3.0);
+    const double c = (2 * y0 - 3 * y1 + y2) / (12 * std::log(27.0 / 4.0));
+    const double a = y0 - 9 * c * l3, b = y1 - y0 - c * (4 * l2 - 9 * l3);
+    ASSERT_EQ(s.centres, (std::vector<double>{0.0, 1.0, 3.0}));
+    ASSERT_EQ(s.weights.size(), 3u);
+    EXPECT_NEAR(s.weights[0], 2 * c, 1e-12);
+    EXPECT_NEAR(s.weights[1], -3 * c, 1e-12);
+    EXPECT_NEAR(s.weights[2], c, 1e-12);
+    EXPECT_NEAR(s.a, a, 1e-12);
+    EXPECT_NEAR(s.b, b, 1e-12);
+    // The side conditions, on the fitted weights themselves.
+    double sum_w = 0, sum_wx = 0;
+    for (size_t j = 0; j < 3; ++j) {
+        sum_w += s.weights[j];
+        sum_wx += s.weights[j] * s.centres[j];
+    }
+    EXPECT_NEAR(sum_w, 0.0, 1e-12);
+    EXPECT_NEAR(sum_wx, 0.0, 1e-12);
+    // Exact at the centres, and the hand-computed value between them.
+    EXPECT_NEAR(s(0.0), y0, 1e-12);
+    EXPECT_NEAR(s.evaluate_unclamped(1.0), y1, 1e-12);
+    EXPECT_NEAR(s.evaluate_unclamped(3.0), y2, 1e-12);
+    EXPECT_NEAR(s(2.0), 8 * c * l2 + a + 2 * b, 1e-12);
+}
