@@ -3,8 +3,10 @@
 // below it, the x-axis label under those. An axis whose labels need a power of ten shows it
 // once, after the axis label ("×10⁻³"). Sizes grow with the plot (800x500 is the unit), so
 // 1600x1000 looks like 800x500 at twice the resolution. The legend goes in the corner of the
-// plot area that hides the least ink, measured on a coverage mask of the series. The same
-// drawing code makes the PNG (an image surface) and the SVG (an SVG surface).
+// plot area that hides the least ink, measured on a coverage mask of the series; when every
+// corner would hide some and the top of the y range is free, the range grows upwards to give
+// the legend a band of its own. The same drawing code makes the PNG (an image surface) and the
+// SVG (an SVG surface).
 #include "core/plot.h"
 
 #include <algorithm>
@@ -252,28 +254,37 @@ struct LegendEntry {
     std::string text;
 };
 
-void draw_legend(cairo_t* cr, const PlotSpec& spec, const Mapping& m, const Sizes& z) {
+struct Legend {
     std::vector<LegendEntry> entries;
-    for (const auto& sp : spec.x_spans)
-        if (!sp.label.empty()) entries.push_back({nullptr, &sp, sp.label});
-    for (const auto& s : spec.series)
-        if (!s.label.empty()) entries.push_back({&s, nullptr, s.label});
-    if (entries.empty()) return;
-    const Box& a = m.area;
-    const double font = z.label_font * 0.92, pad = 6 * z.s, sample = 22 * z.s, gap = 6 * z.s;
-    const double inset = 8 * z.s;
-    const double max_text = std::max(10.0, (a.x1 - a.x0) - 2 * inset - 2 * pad - sample - gap);
-    double text_w = 0;
-    for (auto& e : entries) {
-        e.text = elide_text(e.text, max_text, font);
-        text_w = std::max(text_w, measure_text(e.text, font).width);
-    }
-    const TextExtent fe = measure_text("Ag", font);
-    const double row = fe.height() + 2 * z.s;
-    const double w = pad + sample + gap + text_w + pad,
-                 h = 2 * pad + entries.size() * row - 2 * z.s;
+    double font = 0, pad = 0, sample = 0, gap = 0, text_h = 0, row = 0, w = 0, h = 0;
+    Box box{};
+    double ink = 0;  // series coverage under the box (0: it hides nothing)
+};
 
-    // Ink of the series and spans on a coverage mask of the whole plot.
+// The legend's size, and the corner of the plot area where it hides the least ink, measured
+// on a coverage mask of the series.
+Legend place_legend(const PlotSpec& spec, const Mapping& m, const Sizes& z) {
+    Legend l;
+    for (const auto& sp : spec.x_spans)
+        if (!sp.label.empty()) l.entries.push_back({nullptr, &sp, sp.label});
+    for (const auto& s : spec.series)
+        if (!s.label.empty()) l.entries.push_back({&s, nullptr, s.label});
+    if (l.entries.empty()) return l;
+    const Box& a = m.area;
+    l.font = z.label_font * 0.92, l.pad = 6 * z.s, l.sample = 22 * z.s, l.gap = 6 * z.s;
+    const double inset = 8 * z.s;
+    const double max_text =
+        std::max(10.0, (a.x1 - a.x0) - 2 * inset - 2 * l.pad - l.sample - l.gap);
+    double text_w = 0;
+    for (auto& e : l.entries) {
+        e.text = elide_text(e.text, max_text, l.font);
+        text_w = std::max(text_w, measure_text(e.text, l.font).width);
+    }
+    l.text_h = measure_text("Ag", l.font).height();
+    l.row = l.text_h + 2 * z.s;
+    l.w = l.pad + l.sample + l.gap + text_w + l.pad;
+    l.h = 2 * l.pad + l.entries.size() * l.row - 2 * z.s;
+
     const int W = spec.width, H = spec.height;
     cairo_surface_t* mask = cairo_image_surface_create(CAIRO_FORMAT_A8, W, H);
     cairo_t* mc = cairo_create(mask);
@@ -283,19 +294,27 @@ void draw_legend(cairo_t* cr, const PlotSpec& spec, const Mapping& m, const Size
     cairo_surface_flush(mask);
     const unsigned char* data = cairo_image_surface_get_data(mask);
     const int stride = cairo_image_surface_get_stride(mask);
-    Box best{};
-    double best_ink = std::numeric_limits<double>::infinity();
+    l.ink = std::numeric_limits<double>::infinity();
     for (int c = 0; c < 4; ++c) {  // top-right, top-left, bottom-right, bottom-left
-        double x0 = (c % 2 == 0) ? a.x1 - inset - w : a.x0 + inset;
-        double y0 = (c < 2) ? a.y0 + inset : a.y1 - inset - h;
+        double x0 = (c % 2 == 0) ? a.x1 - inset - l.w : a.x0 + inset;
+        double y0 = (c < 2) ? a.y0 + inset : a.y1 - inset - l.h;
         double sum = 0;
-        for (int y = std::max(0, int(y0)); y < std::min(H, int(y0 + h)); ++y)
-            for (int x = std::max(0, int(x0)); x < std::min(W, int(x0 + w)); ++x)
+        for (int y = std::max(0, int(y0)); y < std::min(H, int(y0 + l.h)); ++y)
+            for (int x = std::max(0, int(x0)); x < std::min(W, int(x0 + l.w)); ++x)
                 sum += data[size_t(y) * stride + x];
-        if (sum < best_ink - 0.5) best_ink = sum, best = {x0, y0, x0 + w, y0 + h};
+        if (sum < l.ink - 0.5) l.ink = sum, l.box = {x0, y0, x0 + l.w, y0 + l.h};
     }
+    l.ink /= 255;
     cairo_surface_destroy(mask);
+    return l;
+}
 
+void draw_legend(cairo_t* cr, const Legend& l, const Sizes& z) {
+    if (l.entries.empty()) return;
+    const auto& entries = l.entries;
+    const Box& best = l.box;
+    const double w = l.w, h = l.h, pad = l.pad, sample = l.sample, gap = l.gap, row = l.row;
+    const double font = l.font, text_h = l.text_h;
     cairo_save(cr);
     cairo_rectangle(cr, crisp(best.x0), crisp(best.y0), std::round(w), std::round(h));
     set_colour(cr, Rgb(1.0f), 0.92);
@@ -304,11 +323,11 @@ void draw_legend(cairo_t* cr, const PlotSpec& spec, const Mapping& m, const Size
     cairo_set_line_width(cr, 1);
     cairo_stroke(cr);
     for (size_t i = 0; i < entries.size(); ++i) {
-        double top = best.y0 + pad + i * row, cy = top + fe.height() / 2;
+        double top = best.y0 + pad + i * row, cy = top + text_h / 2;
         double sx = best.x0 + pad;
         if (entries[i].span) {
             set_colour(cr, entries[i].span->color, 0.45);
-            cairo_rectangle(cr, sx, top + 1 * z.s, sample, fe.height() - 2 * z.s);
+            cairo_rectangle(cr, sx, top + 1 * z.s, sample, text_h - 2 * z.s);
             cairo_fill(cr);
         } else {
             const PlotSeries& s = *entries[i].series;
@@ -359,7 +378,7 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
         for (double v : {sp.x0, sp.x1})
             if (std::isfinite(v)) xlo = std::min(xlo, v), xhi = std::max(xhi, v);
     const Range xr = axis_range(xlo, xhi, spec.x_min, spec.x_max);
-    const Range yr = axis_range(ylo, yhi, spec.y_min, spec.y_max);
+    Range yr = axis_range(ylo, yhi, spec.y_min, spec.y_max);
 
     // Vertical layout first: it fixes the plot height, hence the y ticks, whose label width
     // fixes the left margin, hence the plot width and the x ticks.
@@ -378,21 +397,47 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
     // Room for the x label always: the axis' power of ten may need it without a label.
     double bottom = H - z.pad - z.tick_len - 3 * z.s - tick_h - label_h - 4 * z.s;
     bottom = std::max(bottom, top + 10);
-    AxisTicks yt =
-        axis_ticks(yr.lo, yr.hi, std::max(2, int((bottom - top) / (55 * z.s))), spec.y_integer);
-    double widest = 0;
-    for (const auto& l : yt.labels) widest = std::max(widest, measure_text(l, z.tick_font).width);
-    const double left = std::round(std::min(z.pad + widest + z.tick_len + 4 * z.s, W / 2.0));
-    const double right = std::round(std::max(left + 10, W - 1 - z.pad - 14 * z.s));
-    AxisTicks xt;
-    for (int target = std::max(2, int((right - left) / (90 * z.s))); target >= 1; --target) {
-        xt = axis_ticks(xr.lo, xr.hi, target, spec.x_integer);
-        double xw = 0;
-        for (const auto& l : xt.labels) xw = std::max(xw, measure_text(l, z.tick_font).width);
-        double spacing = xt.step / (xr.hi - xr.lo) * (right - left);
-        if (xw + 14 * z.s <= spacing) break;
+    struct Layout {
+        AxisTicks yt, xt;
+        double widest = 0;
+        Mapping m;
+    };
+    auto layout = [&](Range yr) {
+        Layout L;
+        L.yt =
+            axis_ticks(yr.lo, yr.hi, std::max(2, int((bottom - top) / (55 * z.s))), spec.y_integer);
+        for (const auto& l : L.yt.labels)
+            L.widest = std::max(L.widest, measure_text(l, z.tick_font).width);
+        const double left = std::round(std::min(z.pad + L.widest + z.tick_len + 4 * z.s, W / 2.0));
+        const double right = std::round(std::max(left + 10, W - 1 - z.pad - 14 * z.s));
+        for (int target = std::max(2, int((right - left) / (90 * z.s))); target >= 1; --target) {
+            L.xt = axis_ticks(xr.lo, xr.hi, target, spec.x_integer);
+            double xw = 0;
+            for (const auto& l : L.xt.labels) xw = std::max(xw, measure_text(l, z.tick_font).width);
+            double spacing = L.xt.step / (xr.hi - xr.lo) * (right - left);
+            if (xw + 14 * z.s <= spacing) break;
+        }
+        L.m = Mapping{{left, std::round(top), right, std::round(bottom)}, xr, yr};
+        return L;
+    };
+    Layout L = layout(yr);
+    Legend legend = place_legend(spec, L.m, z);
+    // A legend that would hide data gets headroom instead: the y range grows upwards until
+    // the data stays below the legend's band (unless the caller fixed the top).
+    if (!legend.entries.empty() && legend.ink > 2 && !spec.y_max) {
+        const double area_h = L.m.area.y1 - L.m.area.y0, band = legend.h + 12 * z.s;
+        if (band < 0.6 * area_h) {
+            Range grown = yr;
+            grown.hi = yr.lo + (yr.hi - yr.lo) * area_h / (area_h - band);
+            Layout G = layout(grown);
+            Legend gl = place_legend(spec, G.m, z);
+            if (gl.ink < legend.ink) L = G, legend = gl, yr = grown;
+        }
     }
-    const Mapping m{{left, std::round(top), right, std::round(bottom)}, xr, yr};
+    const AxisTicks& yt = L.yt;
+    const AxisTicks& xt = L.xt;
+    const double widest = L.widest;
+    const Mapping m = L.m;
     const Box& a = m.area;
 
     // Spans, grid, markers.
@@ -441,7 +486,7 @@ void draw_plot(cairo_t* cr, const PlotSpec& spec) {
         show_text(cr, x, a.y1 + z.tick_len + 3 * z.s, xt.labels[i], z.tick_font);
     }
 
-    draw_legend(cr, spec, m, z);
+    draw_legend(cr, legend, z);
 
     // Title, axis labels (with the axis' power of ten).
     set_colour(cr, kInk);

@@ -384,3 +384,36 @@ TEST(Plot, WritesPngAndSvg) {
                 max(fig.rgb(x, y) - alone.rgb(x, y), alone.rgb(x, y) - fig.rgb(x, y)));
     EXPECT_LT(diff / (640 * 300), 2.0 / 255);
 }
+
+// A legend never hides data when the y range is free: lines along the top and the bottom of
+// the data leave no empty corner, so the range grows to give the legend room above them.
+TEST(Plot, LegendGetsHeadroomInsteadOfHidingData) {
+    PlotSpec spec;
+    spec.series.push_back({"top line", {0, 10}, {1, 1}, {0.9f, 0.1f, 0.1f}});
+    spec.series.push_back({"bottom line", {0, 10}, {0, 0}, {0.1f, 0.1f, 0.9f}});
+    Image img = render_plot(spec);
+    Frame f = find_frame(img);
+    ASSERT_GT(f.x1 - f.x0, 400);
+    int hidden = 0, columns = 0;
+    for (int x = f.x0 + 30; x < f.x1 - 30; ++x, ++columns) {
+        bool red = false;
+        for (int y = f.y0 + 1; y < f.y1; ++y) red = red || is_red(img.rgb(x, y));
+        hidden += !red;
+    }
+    EXPECT_EQ(hidden, 0) << "of " << columns << " columns";
+    // With the top fixed there is no headroom to give: the legend then covers part of a line.
+    spec.y_min = -0.1, spec.y_max = 1.1;
+    Image fixed = render_plot(spec);
+    Frame g = find_frame(fixed);
+    auto is_blue = [](Rgb c) { return c.z > 0.7f && c.x < 0.35f && c.y < 0.35f; };
+    int covered = 0;
+    for (int x = g.x0 + 30; x < g.x1 - 30; ++x) {
+        bool red = false, blue = false;
+        for (int y = g.y0 + 1; y < g.y1; ++y) {
+            red = red || is_red(fixed.rgb(x, y));
+            blue = blue || is_blue(fixed.rgb(x, y));
+        }
+        covered += !red || !blue;
+    }
+    EXPECT_GT(covered, 30);
+}
