@@ -21,7 +21,15 @@ int cmd_info(const Args& args) {
     if (!p.parse(args)) return 0;
     Job job = load_job_with_overrides(o);
     GltfAsset asset = load_scene_asset(job);
-    std::printf("scene: %s\nmaterials:", job.scene_path.c_str());
+    std::printf("scene: %s\n", job.scene_path.c_str());
+    for (const auto& prim : asset.primitives)
+        if (prim.dropped_triangles || prim.zero_area_triangles)
+            std::printf(
+                "mesh %d: %zu degenerate triangle%s dropped (repeated vertex), %zu of zero "
+                "area kept\n",
+                prim.mesh, prim.dropped_triangles, prim.dropped_triangles == 1 ? "" : "s",
+                prim.zero_area_triangles);
+    std::printf("materials:");
     for (const auto& m : asset.materials) std::printf(" '%s'", m.name.c_str());
     std::printf("\njoints (world position, metres):\n");
     auto names = joint_names(asset);

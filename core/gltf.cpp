@@ -6,6 +6,8 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +27,55 @@ struct Loader {
     const tinygltf::Model& model;
 
     [[noreturn]] void fail(const std::string& what) const { throw InputError(path, what); }
+
+    // An accessor without a bufferView reads as zeros. Its count is bounded by the bytes the
+    // file carries (at least 64 Ki), so a lying count cannot make us allocate without limit.
+    size_t max_implicit_count() const {
+        size_t bytes = 0;
+        for (const auto& b : model.buffers) bytes += b.data.size();
+        return std::max<size_t>(bytes, 65536);
+    }
+
+    // A node's numbers: all finite (the matrix, or TRS with a unit quaternion and no zero
+    // scale), so no transform built from them is singular or NaN.
+    static std::string node_label(const tinygltf::Node& n, size_t i) {
+        return "node " + std::to_string(i) + (n.name.empty() ? std::string() : " '" + n.name + "'");
+    }
+
+    void check_node_numbers(const tinygltf::Node& n, size_t i) const {
+        const std::string what = node_label(n, i);
+        auto all_finite = [](const std::vector<double>& xs) {
+            for (double x : xs)
+                if (!std::isfinite(x) || std::abs(x) > 3.0e38) return false;
+            return true;
+        };
+        if (!n.matrix.empty() && n.matrix.size() != 16)
+            fail(what + ": matrix has " + std::to_string(n.matrix.size()) + " numbers, not 16");
+        if (!all_finite(n.matrix)) fail(what + ": matrix has a number that is not finite");
+        if (!all_finite(n.translation) || !all_finite(n.rotation) || !all_finite(n.scale))
+            fail(what + ": translation, rotation or scale has a number that is not finite");
+        if (!n.translation.empty() && n.translation.size() != 3)
+            fail(what + ": translation needs 3 numbers");
+        if (!n.rotation.empty()) {
+            if (n.rotation.size() != 4) fail(what + ": rotation needs 4 numbers (a quaternion)");
+            double len = std::sqrt(n.rotation[0] * n.rotation[0] + n.rotation[1] * n.rotation[1] +
+                                   n.rotation[2] * n.rotation[2] + n.rotation[3] * n.rotation[3]);
+            // glTF requires unit quaternions; tolerate exporters' rounding, refuse the rest.
+            if (std::abs(len - 1.0) > 1e-2)
+                fail(what + ": rotation quaternion has length " + std::to_string(len) + ", not 1");
+        }
+        if (!n.scale.empty()) {
+            if (n.scale.size() != 3) fail(what + ": scale needs 3 numbers");
+            for (double x : n.scale)
+                if (std::abs(x) < 1e-12) fail(what + ": scale has a zero component");
+        }
+    }
+
+    static bool finite_matrix(const Mat4& m) {
+        for (float x : m.m)
+            if (!std::isfinite(x)) return false;
+        return true;
+    }
 
     // A view of an accessor's elements after every bound is checked.
     struct View {
@@ -51,23 +102,42 @@ struct Loader {
         int component_bytes = tinygltf::GetComponentSizeInBytes(a.componentType);
         if (v.components <= 0 || component_bytes <= 0) fail(name + ": bad component type");
         size_t element_bytes = size_t(v.components) * component_bytes;
-        if (a.bufferView < 0) return v;  // spec: zeros
+        if (a.bufferView < 0) {  // spec: zeros; the count still has to fit the file
+            if (v.count > max_implicit_count())
+                fail(name + ": " + std::to_string(v.count) +
+                     " elements without a bufferView (more than the file's " +
+                     std::to_string(max_implicit_count()) + " bytes of buffers could index)");
+            return v;
+        }
         if (size_t(a.bufferView) >= model.bufferViews.size())
             fail(name + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
         const tinygltf::BufferView& bv = model.bufferViews[a.bufferView];
         if (bv.buffer < 0 || size_t(bv.buffer) >= model.buffers.size())
             fail(name + ": buffer " + std::to_string(bv.buffer) + " does not exist");
         const std::vector<unsigned char>& buf = model.buffers[bv.buffer].data;
-        if (bv.byteOffset + bv.byteLength > buf.size())
-            fail(name + ": bufferView runs past the end of its buffer (" +
-                 std::to_string(bv.byteOffset + bv.byteLength) + " > " +
-                 std::to_string(buf.size()) + " bytes)");
+        // Every sum and product below is checked before it is formed: offsets and counts come
+        // from the file and may be anything up to 2^64 - 1.
+        if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset)
+            fail(name + ": bufferView " + std::to_string(a.bufferView) +
+                 " runs past the end of its buffer (offset " + std::to_string(bv.byteOffset) +
+                 " + length " + std::to_string(bv.byteLength) + " > " + std::to_string(buf.size()) +
+                 " bytes)");
+        if (bv.byteStride != 0 && (bv.byteStride < 4 || bv.byteStride > 252))
+            fail(name + ": bufferView " + std::to_string(a.bufferView) + " byteStride " +
+                 std::to_string(bv.byteStride) + " outside glTF's 4..252");
         v.stride = bv.byteStride ? bv.byteStride : element_bytes;
         if (v.stride < element_bytes) fail(name + ": byteStride smaller than an element");
-        size_t end = v.count == 0 ? 0 : a.byteOffset + v.stride * (v.count - 1) + element_bytes;
-        if (end > bv.byteLength)
-            fail(name + ": accessor out of range (needs " + std::to_string(end) +
-                 " bytes, bufferView has " + std::to_string(bv.byteLength) + ")");
+        if (v.count > 0) {
+            // The last element must end inside the view: offset + stride (count - 1) + element.
+            const size_t room = bv.byteLength;
+            bool fits = a.byteOffset <= room && element_bytes <= room - a.byteOffset &&
+                        v.count - 1 <= (room - a.byteOffset - element_bytes) / v.stride;
+            if (!fits)
+                fail(name + ": accessor out of range (offset " + std::to_string(a.byteOffset) +
+                     ", " + std::to_string(v.count) + " elements of stride " +
+                     std::to_string(v.stride) + "; bufferView " + std::to_string(a.bufferView) +
+                     " has " + std::to_string(bv.byteLength) + " bytes)");
+        }
         v.data = buf.data() + bv.byteOffset + a.byteOffset;
         return v;
     }
@@ -136,18 +206,29 @@ struct Loader {
             fail(what + ": must be unsigned integers");
     }
 
+    static std::string name_of(int accessor, const std::string& what) {
+        return what + " (accessor " + std::to_string(accessor) + ")";
+    }
+
     std::vector<Vec3> vec3s(int accessor, const std::string& what) const {
         View v = view(accessor, what, {TINYGLTF_TYPE_VEC3});
         std::vector<Vec3> out(v.count);
-        for (size_t i = 0; i < v.count; ++i)
+        for (size_t i = 0; i < v.count; ++i) {
             out[i] = {component(v, i, 0), component(v, i, 1), component(v, i, 2)};
+            if (!is_finite(out[i]))
+                fail(name_of(accessor, what) + ": element " + std::to_string(i) + " is not finite");
+        }
         return out;
     }
 
     std::vector<Vec2> vec2s(int accessor, const std::string& what) const {
         View v = view(accessor, what, {TINYGLTF_TYPE_VEC2});
         std::vector<Vec2> out(v.count);
-        for (size_t i = 0; i < v.count; ++i) out[i] = {component(v, i, 0), component(v, i, 1)};
+        for (size_t i = 0; i < v.count; ++i) {
+            out[i] = {component(v, i, 0), component(v, i, 1)};
+            if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y))
+                fail(name_of(accessor, what) + ": element " + std::to_string(i) + " is not finite");
+        }
         return out;
     }
 
@@ -236,10 +317,29 @@ struct Loader {
                     uint32_t joint = integer(j, i, c);
                     if (joint > 0xFFFF) fail(what + ": JOINTS_0 value out of range");
                     out.joints[i][c] = uint16_t(joint);
-                    out.weights[i][c] = component(w, i, c);
+                    float weight = component(w, i, c);
+                    if (!std::isfinite(weight) || weight < 0)
+                        fail(name_of(wa, what + " WEIGHTS_0") + ": element " + std::to_string(i) +
+                             " has a weight that is negative or not finite");
+                    out.weights[i][c] = weight;
                 }
         }
-        out.indices = triangles(prim, n, what);
+        // Degenerate triangles: ones that repeat a vertex have no surface and would confuse
+        // subdivision's topology, so they are dropped; zero-area ones between distinct vertices
+        // are kept (rays never hit them). Both are counted for `blanch info`.
+        std::vector<uint32_t> tris = triangles(prim, n, what);
+        out.indices.reserve(tris.size());
+        for (size_t t = 0; t + 2 < tris.size(); t += 3) {
+            uint32_t a = tris[t], b = tris[t + 1], c = tris[t + 2];
+            if (a == b || b == c || a == c) {
+                ++out.dropped_triangles;
+                continue;
+            }
+            Vec3 pa = out.positions[a];
+            if (length(cross(out.positions[b] - pa, out.positions[c] - pa)) == 0.0f)
+                ++out.zero_area_triangles;
+            out.indices.insert(out.indices.end(), {a, b, c});
+        }
         return out;
     }
 
@@ -361,9 +461,13 @@ GltfAsset load_gltf(const std::string& path) {
                    " does not exist");
         if (n.camera >= 0 && size_t(n.camera) >= model.cameras.size())
             L.fail("node " + std::to_string(i) + ": camera does not exist");
+        L.check_node_numbers(n, i);
         if (n.matrix.size() == 16) {
             g.local = Mat4::from_column_major(n.matrix.data());
             Trs trs = decompose_trs(g.local);
+            if (!is_finite(trs.scale) || !is_finite(trs.translation) ||
+                std::min({trs.scale.x, trs.scale.y, trs.scale.z}) < 1e-12f)
+                L.fail(Loader::node_label(n, i) + ": matrix is singular (a zero scale)");
             g.translation = trs.translation;
             g.rotation = trs.rotation;
             g.scale = trs.scale;
@@ -410,6 +514,9 @@ GltfAsset load_gltf(const std::string& path) {
             asset.node_world[*it] =
                 p >= 0 ? asset.node_world[p] * asset.nodes[*it].local : asset.nodes[*it].local;
             done[*it] = 1;
+            if (!Loader::finite_matrix(asset.node_world[*it]))
+                L.fail("node " + std::to_string(*it) +
+                       ": world transform overflows (scales or translations too large)");
         }
     }
 
@@ -441,6 +548,10 @@ GltfAsset load_gltf(const std::string& path) {
         if (pbr.baseColorFactor.size() == 4) g.base_alpha_factor = float(pbr.baseColorFactor[3]);
         g.roughness_factor = float(pbr.roughnessFactor);
         g.metallic_factor = float(pbr.metallicFactor);
+        if (!is_finite(g.base_color_factor) || !std::isfinite(g.base_alpha_factor) ||
+            !std::isfinite(g.roughness_factor) || !std::isfinite(g.metallic_factor))
+            L.fail("material " + std::to_string(asset.materials.size()) + " '" + m.name +
+                   "': a factor is not finite");
         if (int t = pbr.baseColorTexture.index; t >= 0) {
             auto it = textures.find(t);
             if (it == textures.end()) it = textures.emplace(t, L.texture(t, m.name)).first;
@@ -468,7 +579,13 @@ GltfAsset load_gltf(const std::string& path) {
                 L.fail("skin " + std::to_string(si) + ": fewer inverse bind matrices than joints");
             for (size_t j = 0; j < g.joints.size(); ++j) {
                 float e[16];
-                for (int c = 0; c < 16; ++c) e[c] = Loader::component(v, j, c);
+                for (int c = 0; c < 16; ++c) {
+                    e[c] = Loader::component(v, j, c);
+                    if (!std::isfinite(e[c]))
+                        L.fail("skin " + std::to_string(si) + " inverseBindMatrices (accessor " +
+                               std::to_string(s.inverseBindMatrices) + "): matrix " +
+                               std::to_string(j) + " is not finite");
+                }
                 g.inverse_bind_matrices[j] = Mat4::from_column_major(e);
             }
         }
@@ -513,6 +630,17 @@ GltfAsset load_gltf(const std::string& path) {
             cam.yfov_rad = float(c.perspective.yfov);
             cam.aspect_ratio = float(c.perspective.aspectRatio);
             cam.znear_m = float(c.perspective.znear);
+            const std::string label =
+                "camera " + std::to_string(n.camera) + " (node " + std::to_string(i) + ")";
+            if (!is_finite(cam.from) || !is_finite(cam.at) || !is_finite(cam.up) ||
+                length(cam.at - cam.from) < 0.5f)
+                L.fail(label + ": its node's transform gives no usable view direction");
+            if (!(cam.yfov_rad > 0 && cam.yfov_rad < 3.14159f))
+                L.fail(label + ": yfov " + std::to_string(c.perspective.yfov) +
+                       " rad is outside (0, pi)");
+            if (!(cam.aspect_ratio >= 0 && std::isfinite(cam.aspect_ratio)) ||
+                !(cam.znear_m >= 0 && std::isfinite(cam.znear_m)))
+                L.fail(label + ": aspectRatio and znear must be finite and not negative");
             asset.camera = cam;
         }
         if (n.light >= 0) {
@@ -534,6 +662,15 @@ GltfAsset load_gltf(const std::string& path) {
             g.direction = normalize(world.transform_vector(Vec3(0, 0, -1)));
             g.inner_cone_rad = float(l.spot.innerConeAngle);
             g.outer_cone_rad = float(l.spot.outerConeAngle);
+            const std::string label =
+                "light " + std::to_string(n.light) + " (node " + std::to_string(i) + ")";
+            if (!std::isfinite(g.intensity) || g.intensity < 0 || !is_finite(g.color) ||
+                std::min({g.color.x, g.color.y, g.color.z}) < 0)
+                L.fail(label + ": intensity and colour must be finite and not negative");
+            if (!std::isfinite(g.range_m) || g.range_m < 0 || !std::isfinite(g.inner_cone_rad) ||
+                !std::isfinite(g.outer_cone_rad))
+                L.fail(label + ": range and cone angles must be finite");
+            if (!is_finite(g.direction)) L.fail(label + ": its node gives no direction");
             asset.lights.push_back(g);
         }
     }

@@ -30,6 +30,8 @@ struct GltfPrimitive {
     std::vector<uint32_t> indices;  // 3 per triangle (strips and fans are unrolled)
     std::vector<std::array<uint16_t, 4>> joints;  // JOINTS_0: indices into the node's skin joints
     std::vector<std::array<float, 4>> weights;    // WEIGHTS_0, empty when not skinned
+    size_t dropped_triangles = 0;    // triangles that repeated a vertex, left out of `indices`
+    size_t zero_area_triangles = 0;  // kept in `indices`: distinct but collinear vertices
 };
 
 struct GltfMaterial {
@@ -101,9 +103,13 @@ struct GltfAsset {
 };
 
 /// Loads a .glb or .gltf (chosen by content: a .glb starts with the magic "glTF"). Throws
-/// InputError naming `path` for a missing or unreadable file, a truncated or corrupt file, an
-/// image a material needs that cannot be read, an accessor or index out of range, and for an
-/// asset without any triangle mesh.
+/// InputError naming `path` (and the accessor, node, skin, camera or light index) for a missing
+/// or unreadable file, a truncated or corrupt file, an image a material needs that cannot be
+/// read, an accessor, bufferView or index out of range (all offset arithmetic is overflow
+/// checked), a number that is not finite (vertex attributes, weights, inverse bind matrices,
+/// node transforms, camera, lights, material factors), a rotation that is not a unit
+/// quaternion, a zero scale, a transform that overflows, and for an asset without any triangle
+/// mesh.
 GltfAsset load_gltf(const std::string& path);
 
 }  // namespace blanch
