@@ -26,16 +26,20 @@ const char* default_job_text() {
 })";
 }
 
+constexpr float kMaxCoordinateM = 1e6f;
+
 static CameraParams parse_camera(const Params& p) {
     CameraParams c;
-    c.from = p.get_vec3("from", c.from);
-    c.at = p.get_vec3("at", c.at);
-    c.up = p.get_vec3("up", c.up);
+    // Positions within a million metres of the origin, so that differences and their lengths
+    // stay finite in float (a camera at 1e20 m would pass a length check as inf).
+    c.from = p.get_vec3("from", c.from, kMaxCoordinateM);
+    c.at = p.get_vec3("at", c.at, kMaxCoordinateM);
+    c.up = p.get_vec3("up", c.up, kMaxCoordinateM);
     c.fov_deg = p.get_float("fov_deg", c.fov_deg, 0.01f, 179.0f);
     c.aperture_radius_m = p.get_float("aperture_radius_m", 0.0f, 0.0f, 10.0f);
     c.focus_distance_m = p.get_float("focus_distance_m", 0.0f, 0.0f, 1e6f);
-    if (length(c.at - c.from) <= 0) throw p.error("at", "must differ from 'from'");
-    if (length(cross(c.at - c.from, c.up)) <= 0)
+    if (!(length(c.at - c.from) > 0)) throw p.error("at", "must differ from 'from'");
+    if (!(length(cross(normalize(c.at - c.from), c.up)) > 1e-6f * length(c.up)))
         throw p.error("up", "must not be parallel to the view direction");
     p.check_unused();
     return c;

@@ -11,21 +11,27 @@
 
 namespace blanch {
 
+// Light positions and sizes within a million metres, so distances stay finite in float.
+constexpr float kMaxCoordinateM = 1e6f;
+
 static std::shared_ptr<const Light> create_rect(const Params& p) {
-    Vec3 n = p.get_vec3("normal", Vec3(0, -1, 0));
-    if (length(n) <= 0) throw p.error("normal", "must not be zero");
+    Vec3 n = p.get_vec3("normal", Vec3(0, -1, 0), kMaxCoordinateM);
+    if (!(length(n) > 0)) throw p.error("normal", "must not be zero");
     Vec2 size = p.get_vec2("size", Vec2(0.1f, 0.1f));
-    if (!(size.x > 0 && size.y > 0)) throw p.error("size", "both sides must be > 0");
+    if (!(size.x > 0 && size.y > 0 && size.x <= kMaxCoordinateM && size.y <= kMaxCoordinateM))
+        throw p.error("size", "both sides must be in (0, 1e6] metres");
     Rgb L = p.get_vec3("radiance", Rgb(10));
     if (L.x < 0 || L.y < 0 || L.z < 0) throw p.error("radiance", "must be >= 0");
-    return std::make_shared<RectLight>(p.get_vec3("center", Vec3(0, 0.5f, 0)), n, size, L);
+    return std::make_shared<RectLight>(p.get_vec3("center", Vec3(0, 0.5f, 0), kMaxCoordinateM), n,
+                                       size, L);
 }
 
 static std::shared_ptr<const Light> create_sphere(const Params& p) {
     float r = p.get_float("radius", 0.05f, 1e-6f, 1e6f);
     Rgb L = p.get_vec3("radiance", Rgb(10));
     if (L.x < 0 || L.y < 0 || L.z < 0) throw p.error("radiance", "must be >= 0");
-    return std::make_shared<SphereLight>(p.get_vec3("center", Vec3(0, 0.5f, 0)), r, L);
+    return std::make_shared<SphereLight>(p.get_vec3("center", Vec3(0, 0.5f, 0), kMaxCoordinateM), r,
+                                         L);
 }
 
 std::shared_ptr<const Light> create_light(const Params& p) {
@@ -43,10 +49,12 @@ std::shared_ptr<const Light> create_light(const Params& p) {
 std::shared_ptr<const Light> create_environment(const Params& p) {
     std::shared_ptr<const Light> light;
     if (p.has("map")) {
+        Rgb scale = p.get_vec3("scale", Rgb(1));
+        if (scale.x < 0 || scale.y < 0 || scale.z < 0) throw p.error("scale", "must be >= 0");
         std::string path = p.get_path("map", "");
         auto img = std::make_shared<Image>(read_image(path));
         if (img->channels < 3) throw p.error("map", path + " must have RGB channels");
-        light = std::make_shared<EnvironmentLight>(img, p.get_vec3("scale", Rgb(1)));
+        light = std::make_shared<EnvironmentLight>(img, scale);
     } else {
         Rgb L = p.get_vec3("radiance", Rgb(0.1f));
         if (L.x < 0 || L.y < 0 || L.z < 0) throw p.error("radiance", "must be >= 0");

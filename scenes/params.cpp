@@ -2,9 +2,16 @@
 #include "scenes/params.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace blanch {
+
+std::string short_number(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+}
 
 int JsonSource::line_of(const std::string& key) const {
     size_t pos = text.find("\"" + key + "\"");
@@ -23,6 +30,21 @@ nlohmann::json parse_json(const JsonSource& src) {
         std::string msg = e.what();
         if (auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
         throw InputError(src.path, line, "malformed JSON: " + msg);
+    } catch (const nlohmann::json::exception& e) {
+        // out_of_range.406: a number beyond double ("1e999"). The message quotes the token;
+        // its first occurrence gives the line.
+        std::string msg = e.what();
+        int line = 0;
+        if (auto q = msg.find('\''); q != std::string::npos) {
+            auto q2 = msg.find('\'', q + 1);
+            std::string token = msg.substr(q + 1, q2 == std::string::npos ? 0 : q2 - q - 1);
+            if (auto at = token.empty() ? std::string::npos : src.text.find(token);
+                at != std::string::npos)
+                line = 1 + int(std::count(src.text.begin(), src.text.begin() + std::ptrdiff_t(at),
+                                          '\n'));
+            if (!token.empty()) throw InputError(src.path, line, "number out of range: " + token);
+        }
+        throw InputError(src.path, line, "malformed JSON");
     }
 }
 
@@ -59,7 +81,7 @@ float Params::get_float(const std::string& key, float def, float lo, float hi) c
     if (!v.is_number()) throw error(key, "expected a number");
     double d = v.get<double>();
     if (!std::isfinite(d) || d < lo || d > hi)
-        throw error(key, "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+        throw error(key, "expected a number in [" + short_number(lo) + ", " + short_number(hi) +
                              "], got " + v.dump());
     return float(d);
 }
@@ -107,12 +129,21 @@ Vec3 Params::get_vec3(const std::string& key, Vec3 def) const {
     return r;
 }
 
+Vec3 Params::get_vec3(const std::string& key, Vec3 def, float bound) const {
+    Vec3 r = get_vec3(key, def);
+    if (std::abs(r.x) > bound || std::abs(r.y) > bound || std::abs(r.z) > bound)
+        throw error(key, "each number must be within +-" + short_number(bound));
+    return r;
+}
+
 Vec2 Params::get_vec2(const std::string& key, Vec2 def) const {
     if (!has(key)) return def;
     const auto& v = value(key);
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
         throw error(key, "expected [a, b] of numbers");
-    return {v[0].get<float>(), v[1].get<float>()};
+    Vec2 r{v[0].get<float>(), v[1].get<float>()};  // a double beyond float becomes inf
+    if (!std::isfinite(r.x) || !std::isfinite(r.y)) throw error(key, "expected finite numbers");
+    return r;
 }
 
 std::string Params::get_path(const std::string& key, const std::string& def) const {

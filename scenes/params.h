@@ -21,7 +21,11 @@ struct JsonSource {
     int line_of(const std::string& key) const;
 };
 
-/// Parses text as JSON, turning a syntax error into an InputError with the line.
+/// `x` in %g form, for messages ("1e+06", not "1000000.000000").
+std::string short_number(double x);
+
+/// Parses text as JSON, turning a syntax error or a number beyond double ("1e999") into an
+/// InputError with the line.
 nlohmann::json parse_json(const JsonSource& src);
 
 class Params {
@@ -34,6 +38,8 @@ class Params {
     bool get_bool(const std::string& key, bool def) const;
     std::string get_string(const std::string& key, const std::string& def) const;
     Vec3 get_vec3(const std::string& key, Vec3 def) const;
+    /// As above, each component within [-bound, bound] (positions: lengths stay finite).
+    Vec3 get_vec3(const std::string& key, Vec3 def, float bound) const;
     Vec2 get_vec2(const std::string& key, Vec2 def) const;
     /// A path relative to the job file's folder (absolute paths are kept).
     std::string get_path(const std::string& key, const std::string& def) const;
