@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +35,13 @@ void write_atomically(const std::string& path,
                                  ec.message());
     std::string tmp = temporary_path_for(path);
     try {
+        // Test hook: a write whose target path contains this text fails, so tests can break
+        // one file of a multi-file output (the fit's model folder) and check what is left.
+        if (const char* fail = std::getenv("BLANCH_TEST_FAIL_WRITE");
+            fail && *fail && path.find(fail) != std::string::npos)
+            throw std::runtime_error(path +
+                                     ": cannot write: injected failure "
+                                     "(BLANCH_TEST_FAIL_WRITE)");
         write(tmp);
     } catch (...) {
         fs::remove(tmp, ec);
@@ -41,17 +49,23 @@ void write_atomically(const std::string& path,
     }
     fs::rename(tmp, path, ec);
     if (ec) {
-        fs::remove(tmp, ec);
-        throw std::runtime_error(path + ": cannot write: " + ec.message());
+        const std::string why = ec.message();  // before remove() overwrites ec
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        throw std::runtime_error(path + ": cannot write: " + why);
     }
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
     write_atomically(path, [&](const std::string& tmp) {
+        errno = 0;
         std::ofstream f(tmp, std::ios::binary);
         f << text;
         f.close();
-        if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+        const int err = errno;
+        if (!f)
+            throw std::runtime_error(path +
+                                     ": cannot write: " + (err ? std::strerror(err) : "I/O error"));
     });
 }
 

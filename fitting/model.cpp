@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -50,11 +51,125 @@ static json warp_json(const AffineWarp& w) {
             {"centre_px", {w.cx, w.cy}}};
 }
 
+namespace {
+
+// Typed access to model.json: a missing key, a wrong type or a number that is not finite is an
+// InputError naming the file and the key's path ("spline.weights[2]"), never a json exception.
+struct ModelReader {
+    const std::string& path;
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        throw InputError(path, where + ": " + what);
+    }
+    const json& at(const json& obj, const std::string& key, const std::string& where) const {
+        if (!obj.is_object()) fail(where, "expected a JSON object");
+        auto it = obj.find(key);
+        if (it == obj.end()) fail(where.empty() ? key : where + "." + key, "missing");
+        return *it;
+    }
+    static std::string join(const std::string& where, const std::string& key) {
+        return where.empty() ? key : where + "." + key;
+    }
+    double number(const json& v, const std::string& where) const {
+        if (!v.is_number()) fail(where, "expected a number, got " + v.dump());
+        double x = v.get<double>();
+        if (!std::isfinite(x)) fail(where, "not finite");
+        return x;
+    }
+    double number(const json& obj, const std::string& key, const std::string& where) const {
+        return number(at(obj, key, where), join(where, key));
+    }
+    double number_or(const json& obj, const std::string& key, double def,
+                     const std::string& where) const {
+        return obj.contains(key) ? number(obj, key, where) : def;
+    }
+    long long integer(const json& obj, const std::string& key, const std::string& where) const {
+        const json& v = at(obj, key, where);
+        if (!v.is_number_integer()) fail(join(where, key), "expected an integer, got " + v.dump());
+        return v.get<long long>();
+    }
+    std::string string(const json& obj, const std::string& key, const std::string& where) const {
+        const json& v = at(obj, key, where);
+        if (!v.is_string()) fail(join(where, key), "expected a string, got " + v.dump());
+        return v.get<std::string>();
+    }
+    std::vector<double> numbers(const json& v, const std::string& where, size_t size = 0) const {
+        if (!v.is_array()) fail(where, "expected an array of numbers, got " + v.dump());
+        if (size && v.size() != size)
+            fail(where,
+                 "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+        std::vector<double> out;
+        for (size_t i = 0; i < v.size(); ++i)
+            out.push_back(number(v[i], where + "[" + std::to_string(i) + "]"));
+        return out;
+    }
+    std::vector<double> numbers(const json& obj, const std::string& key, const std::string& where,
+                                size_t size = 0) const {
+        return numbers(at(obj, key, where), join(where, key), size);
+    }
+    const json& element(const json& arr, size_t i, const std::string& where) const {
+        if (!arr.is_array()) fail(where, "expected an array");
+        if (i >= arr.size())
+            fail(where, "has " + std::to_string(arr.size()) + " entries, expected " +
+                            std::to_string(i + 1) + " or more");
+        return arr[i];
+    }
+};
+
+const char* const kImageKeys[3] = {"eigen", "mask", "base"};
+
+// The file names a model.json in `dir` records for its images (empty when there is none or it
+// cannot be read): the files a new save must not overwrite.
+std::vector<std::string> recorded_files(const std::string& dir) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    fs::path path = fs::path(dir) / "model.json";
+    if (!fs::exists(path, ec)) return names;
+    try {
+        json j = json::parse(read_text_file(path.string()));
+        const json& files = j.at("files");
+        for (const char* key : kImageKeys)
+            if (files.contains(key) && files[key].is_string())
+                names.push_back(files[key].get<std::string>());
+    } catch (const std::exception&) {
+        // An unreadable model.json protects nothing but its defaults.
+        for (const char* key : kImageKeys) names.push_back(std::string(key) + ".exr");
+    }
+    return names;
+}
+
+}  // namespace
+
+// The folder is replaced as a whole with model.json as the commit record: the images are
+// written under names the current model.json does not use ("eigen.2.exr" when it uses
+// "eigen.exr"), then model.json is replaced atomically, naming them, and only then are the
+// previous images replaced. A failure at any file before the commit leaves the previous model
+// byte-identical and loadable.
 void save_model(const FingertipModel& m, const std::string& dir) {
-    fs::create_directories(dir);
-    write_exr((fs::path(dir) / "eigen.exr").string(), m.eigen);
-    write_exr((fs::path(dir) / "mask.exr").string(), m.mask);
-    write_exr((fs::path(dir) / "base.exr").string(), m.base);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir + ": cannot create folder: " + ec.message());
+    const std::vector<std::string> old = recorded_files(dir);
+    auto in_use = [&](const std::string& name) {
+        return std::find(old.begin(), old.end(), name) != old.end();
+    };
+    std::map<std::string, std::string> names;  // key -> new file name
+    for (const char* key : kImageKeys) {
+        std::string plain = std::string(key) + ".exr", second = std::string(key) + ".2.exr";
+        names[key] = in_use(plain) ? second : plain;
+    }
+    std::vector<std::string> written;
+    try {
+        const Image* images[3] = {&m.eigen, &m.mask, &m.base};
+        for (int i = 0; i < 3; ++i) {
+            std::string path = (fs::path(dir) / names[kImageKeys[i]]).string();
+            write_exr(path, *images[i]);
+            written.push_back(path);
+        }
+    } catch (...) {
+        for (const std::string& path : written) fs::remove(path, ec);
+        throw;
+    }
     json j;
     j["format"] = kModelFormat;
     j["version"] = kModelVersion;
@@ -88,9 +203,51 @@ void save_model(const FingertipModel& m, const std::string& dir) {
                                    {"iterations", e.registration_iterations}}},
                                  {"reconstruction_rmse", e.reconstruction_rmse}});
     }
-    j["files"] = {{"eigen", "eigen.exr"}, {"mask", "mask.exr"}, {"base", "base.exr"}};
     j["source"] = m.source_dir;
-    write_text_file((fs::path(dir) / "model.json").string(), j.dump(2) + "\n");
+    const std::string json_path = (fs::path(dir) / "model.json").string();
+    auto commit = [&] {
+        j["files"] = {{"eigen", names["eigen"]}, {"mask", names["mask"]}, {"base", names["base"]}};
+        write_text_file(json_path, j.dump(2) + "\n");
+    };
+    try {
+        commit();
+    } catch (...) {
+        for (const std::string& path : written) fs::remove(path, ec);
+        throw;
+    }
+    // Committed. Back to the plain names where the new images went to "*.2.exr": each plain
+    // name is made a hard link to the new image (replacing the old one atomically), model.json
+    // is committed again naming them, and the "*.2.exr" names are removed. At every step
+    // model.json names a complete, consistent set. Without hard links the ".2" names stay.
+    std::map<std::string, std::string> second;
+    for (const char* key : kImageKeys)
+        if (names[key] != std::string(key) + ".exr") second[key] = names[key];
+    bool relinked = !second.empty();
+    for (const auto& [key, name] : second) {
+        fs::path from = fs::path(dir) / name, to = fs::path(dir) / (key + ".exr");
+        fs::path tmp = temporary_path_for(to.string());
+        fs::create_hard_link(from, tmp, ec);
+        if (!ec) fs::rename(tmp, to, ec);
+        if (ec) {
+            fs::remove(tmp, ec);
+            relinked = false;
+            break;
+        }
+    }
+    if (relinked) {
+        for (const char* key : kImageKeys) names[key] = std::string(key) + ".exr";
+        try {
+            commit();
+            for (const auto& [key, name] : second) fs::remove(fs::path(dir) / name, ec);
+        } catch (const std::exception&) {
+            // model.json still names the ".2" images, which are complete: nothing is lost.
+        }
+        return;
+    }
+    // The previous images, now unreferenced (only names this function writes are removed).
+    for (const char* key : kImageKeys)
+        for (const std::string& name : {std::string(key) + ".exr", std::string(key) + ".2.exr"})
+            if (name != names[key] && in_use(name)) fs::remove(fs::path(dir) / name, ec);
 }
 
 FingertipModel load_model(const std::string& dir) {
@@ -101,100 +258,117 @@ FingertipModel load_model(const std::string& dir) {
     try {
         j = json::parse(read_text_file(path));
     } catch (const json::parse_error& e) {
-        throw InputError(path, std::string("not valid JSON: ") + e.what());
+        std::string msg = e.what();
+        if (auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
+        throw InputError(path, "not valid JSON: " + msg);
+    } catch (const json::exception&) {  // out_of_range.406: "1e999"
+        throw InputError(path, "not valid JSON: a number is out of range (beyond double)");
     }
-    try {
-        if (j.value("format", std::string()) != kModelFormat)
-            throw InputError(
-                path, std::string("not a model file: format must be \"") + kModelFormat + "\"");
-        if (j.at("version").get<int>() != kModelVersion)
-            throw InputError(path, "unsupported version " + j.at("version").dump() +
-                                       " (this blanch reads " + std::to_string(kModelVersion) +
-                                       ")");
-        if (j.value("log_base", std::string("e")) != "e")
-            throw InputError(path, "log_base must be \"e\" (natural log absorption)");
-        auto s = j.at("sigma_h").get<std::vector<double>>();
-        if (s.size() != 3) throw InputError(path, "sigma_h must have 3 components");
-        m.sigma_h = normalize(Rgb(float(s[0]), float(s[1]), float(s[2])));
-        m.components = j.at("components").get<int>();
-        if (m.components < 1 || m.components > kMaxComponents)
-            throw InputError(path, "components must be 1 to " + std::to_string(kMaxComponents));
-        auto ve = j.at("variance_explained").get<std::vector<double>>();
-        for (size_t k = 0; k < ve.size() && k < size_t(kMaxComponents); ++k)
-            m.variance_explained[k] = ve[k];
-        const json& sp = j.at("spline");
-        auto centres = sp.at("centres_n").get<std::vector<double>>();
-        for (size_t i = 1; i < centres.size(); ++i)
-            if (!(centres[i] > centres[i - 1]))
-                throw InputError(path, "spline centres_n must increase");
-        for (int k = 0; k < kMaxComponents; ++k) {
-            PolyharmonicSpline& p = m.splines[k];
-            p.centres = centres;
-            p.weights = sp.at("weights").at(k).get<std::vector<double>>();
-            if (p.weights.size() != centres.size())
-                throw InputError(path, "spline weights of component " + std::to_string(k) +
-                                           " do not match centres_n");
-            auto ab = sp.at("affine").at(k).get<std::vector<double>>();
-            auto ends = sp.at("end_values").at(k).get<std::vector<double>>();
-            if (ab.size() != 2 || ends.size() != 2)
-                throw InputError(path, "spline affine/end_values need 2 numbers");
-            p.a = ab[0];
-            p.b = ab[1];
-            p.value_lo = ends[0];
-            p.value_hi = ends[1];
-        }
-        for (const json& e : j.at("examples")) {
-            ExampleRecord r;
-            r.image = e.at("image").get<std::string>();
-            r.force_n = e.at("force_n").get<double>();
-            auto y = e.at("coefficients").get<std::vector<double>>();
-            for (size_t k = 0; k < y.size() && k < size_t(kMaxComponents); ++k)
-                r.coefficients[k] = y[k];
-            r.exposure_gain = e.value("exposure_gain", 1.0);
-            if (e.contains("registration")) {
-                const json& g = e.at("registration");
-                auto a = g.at("warp").at("matrix").get<std::vector<double>>();
-                auto t = g.at("warp").at("translation_px").get<std::vector<double>>();
-                auto c = g.at("warp").at("centre_px").get<std::vector<double>>();
-                for (int i = 0; i < 4 && i < int(a.size()); ++i) r.warp.a[i] = a[i];
-                if (t.size() == 2) r.warp.t = {t[0], t[1]};
-                if (c.size() == 2) r.warp.cx = c[0], r.warp.cy = c[1];
-                r.registration_rms_before = g.value("rms_before", 0.0);
-                r.registration_rms_after = g.value("rms_after", 0.0);
-                r.registration_iterations = g.value("iterations", 0);
-            }
-            r.reconstruction_rmse = e.value("reconstruction_rmse", 0.0);
-            m.examples.push_back(r);
-        }
-        m.source_dir = j.value("source", std::string());
-    } catch (const json::exception& e) {
-        throw InputError(path, std::string("malformed model: ") + e.what());
+    const ModelReader R{path};
+    if (!j.is_object()) throw InputError(path, "not a model file: expected a JSON object");
+    if (j.value("format", json()).dump() != json(kModelFormat).dump())
+        throw InputError(path,
+                         std::string("not a model file: format must be \"") + kModelFormat + "\"");
+    if (R.integer(j, "version", "") != kModelVersion)
+        throw InputError(path, "unsupported version " + j.at("version").dump() +
+                                   " (this blanch reads " + std::to_string(kModelVersion) + ")");
+    if (j.contains("log_base") && j["log_base"] != json("e"))
+        throw InputError(path, "log_base must be \"e\" (natural log absorption)");
+    auto s = R.numbers(j, "sigma_h", "", 3);
+    const Rgb sigma = Rgb(float(s[0]), float(s[1]), float(s[2]));
+    if (!is_finite(sigma) || !(length(sigma) > 1e-6f))
+        throw InputError(path,
+                         "sigma_h: must be a non-zero direction (got " + j["sigma_h"].dump() + ")");
+    m.sigma_h = normalize(sigma);
+    long long components = R.integer(j, "components", "");
+    if (components < 1 || components > kMaxComponents)
+        throw InputError(path, "components must be 1 to " + std::to_string(kMaxComponents));
+    m.components = int(components);
+    auto ve = R.numbers(j, "variance_explained", "");
+    for (size_t k = 0; k < ve.size() && k < size_t(kMaxComponents); ++k)
+        m.variance_explained[k] = ve[k];
+    const json& sp = R.at(j, "spline", "");
+    auto centres = R.numbers(sp, "centres_n", "spline");
+    if (centres.empty()) throw InputError(path, "spline.centres_n: empty");
+    for (size_t i = 1; i < centres.size(); ++i)
+        if (!(centres[i] > centres[i - 1]))
+            throw InputError(path, "spline centres_n must increase");
+    const json& weights = R.at(sp, "weights", "spline");
+    const json& affine = R.at(sp, "affine", "spline");
+    const json& end_values = R.at(sp, "end_values", "spline");
+    for (int k = 0; k < kMaxComponents; ++k) {
+        PolyharmonicSpline& p = m.splines[k];
+        const std::string ks = "[" + std::to_string(k) + "]";
+        p.centres = centres;
+        p.weights = R.numbers(R.element(weights, k, "spline.weights"), "spline.weights" + ks);
+        if (p.weights.size() != centres.size())
+            throw InputError(path, "spline weights of component " + std::to_string(k) +
+                                       " do not match centres_n");
+        auto ab = R.numbers(R.element(affine, k, "spline.affine"), "spline.affine" + ks, 2);
+        auto ends =
+            R.numbers(R.element(end_values, k, "spline.end_values"), "spline.end_values" + ks, 2);
+        p.a = ab[0];
+        p.b = ab[1];
+        p.value_lo = ends[0];
+        p.value_hi = ends[1];
     }
+    const json& examples = R.at(j, "examples", "");
+    if (!examples.is_array()) throw InputError(path, "examples: expected an array");
+    for (size_t i = 0; i < examples.size(); ++i) {
+        const json& e = examples[i];
+        const std::string where = "examples[" + std::to_string(i) + "]";
+        ExampleRecord r;
+        r.image = R.string(e, "image", where);
+        r.force_n = R.number(e, "force_n", where);
+        auto y = R.numbers(e, "coefficients", where);
+        for (size_t k = 0; k < y.size() && k < size_t(kMaxComponents); ++k)
+            r.coefficients[k] = y[k];
+        r.exposure_gain = R.number_or(e, "exposure_gain", 1.0, where);
+        if (e.contains("registration")) {
+            const std::string gw = where + ".registration";
+            const json& g = R.at(e, "registration", where);
+            const json& warp = R.at(g, "warp", gw);
+            auto a = R.numbers(warp, "matrix", gw + ".warp", 4);
+            auto t = R.numbers(warp, "translation_px", gw + ".warp", 2);
+            auto c = R.numbers(warp, "centre_px", gw + ".warp", 2);
+            for (int q = 0; q < 4; ++q) r.warp.a[q] = a[q];
+            r.warp.t = {t[0], t[1]};
+            r.warp.cx = c[0], r.warp.cy = c[1];
+            r.registration_rms_before = R.number_or(g, "rms_before", 0.0, gw);
+            r.registration_rms_after = R.number_or(g, "rms_after", 0.0, gw);
+            r.registration_iterations = int(R.number_or(g, "iterations", 0.0, gw));
+        }
+        r.reconstruction_rmse = R.number_or(e, "reconstruction_rmse", 0.0, where);
+        m.examples.push_back(r);
+    }
+    if (j.contains("source")) m.source_dir = R.string(j, "source", "");
+
+    const json& resolution = R.at(j, "resolution", "");
+    long long w = R.integer(resolution, "width", "resolution"),
+              h = R.integer(resolution, "height", "resolution");
+    if (w < 1 || h < 1 || w > 65536 || h > 65536)
+        throw InputError(path, "resolution: width and height must be 1..65536");
+    const json& files = R.at(j, "files", "");
     auto image = [&](const char* key, int channels) {
-        std::string name = j["files"].value(key, std::string(key) + ".exr");
+        std::string name = R.string(files, key, "files");
+        if (name.empty() || fs::path(name).has_parent_path())
+            throw InputError(path, std::string("files.") + key +
+                                       ": expected a file name in the model folder, got '" + name +
+                                       "'");
         std::string p = (fs::path(dir) / name).string();
         Image img = read_image(p, false);
         if (img.channels < channels)
             throw InputError(p, "has " + std::to_string(img.channels) + " channels, expected " +
                                     std::to_string(channels));
-        return std::pair<Image, std::string>(std::move(img), p);
-    };
-    auto [eigen, eigen_path] = image("eigen", kMaxComponents);
-    auto [mask, mask_path] = image("mask", 1);
-    auto [base, base_path] = image("base", 3);
-    int w = j["resolution"].value("width", base.width),
-        h = j["resolution"].value("height", base.height);
-    for (auto* pr : {&eigen_path, &mask_path, &base_path}) {
-        const Image& img = pr == &eigen_path ? eigen : (pr == &mask_path ? mask : base);
         if (img.width != w || img.height != h)
-            throw InputError(*pr, "is " + std::to_string(img.width) + "x" +
-                                      std::to_string(img.height) +
-                                      " but the model's resolution is " + std::to_string(w) + "x" +
-                                      std::to_string(h));
-    }
-    m.eigen = std::move(eigen);
-    m.mask = std::move(mask);
-    m.base = std::move(base);
+            throw InputError(p, "is " + std::to_string(img.width) + "x" +
+                                    std::to_string(img.height) + " but the model's resolution is " +
+                                    std::to_string(w) + "x" + std::to_string(h));
+        return img;
+    };
+    m.eigen = image("eigen", kMaxComponents);
+    m.mask = image("mask", 1);
+    m.base = image("base", 3);
     return m;
 }
 

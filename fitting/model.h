@@ -54,13 +54,16 @@ struct FingertipModel {
     int height() const { return base.height; }
 };
 
-/// Reads a model folder (model.json, eigen.exr, mask.exr, base.exr). Throws InputError
-/// naming the file for a missing or malformed file, a wrong format name or version, or
-/// images whose sizes or channel counts disagree.
+/// Reads a model folder (model.json and the eigen, mask and base EXRs it names under "files").
+/// Throws InputError naming the file (and the key) for a missing or malformed file, a missing
+/// or mistyped key, a number that is not finite, a zero sigma_h, a wrong format name or version,
+/// or images whose sizes or channel counts disagree with "resolution".
 FingertipModel load_model(const std::string& dir);
 
-/// Writes the model folder; each file atomically, model.json last (so a folder whose
-/// model.json is complete has complete images beside it).
+/// Writes the model folder with model.json as the commit record: the images go to names the
+/// folder's current model.json does not use ("eigen.exr" or "eigen.2.exr"), model.json is
+/// replaced last, then the previous images are removed. A failure before the commit removes
+/// what it wrote and leaves the previous model byte-identical and loadable.
 void save_model(const FingertipModel& model, const std::string& dir);
 
 }  // namespace blanch::fitting
