@@ -1,6 +1,7 @@
 // `blanch simulate [SCENARIO] -o LOG.jsonl`: the grasp simulation of the paper's section 5.3 on
 // MuJoCo (sim/), writing the JSON Lines force trace that `blanch trace` renders, and a plot of
 // forces and joint angles beside it (LOG.png). Built only with MuJoCo (BLANCH_HAVE_MUJOCO).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -24,6 +25,7 @@ int cmd_simulate(const Args& args) {
     std::string scenario_path, output;
     double duration = -1, rate = -1;
     int seed = -1;
+    double max_steps = 2e6;  // sim::kDefaultMaxSimSteps (sim/ may not be built)
     bool quiet = false;
     ArgParser p(
         "simulate", "[SCENARIO] -o LOG.jsonl [--duration S] [--rate HZ] [--seed N]",
@@ -37,11 +39,17 @@ int cmd_simulate(const Args& args) {
     p.option("--duration", "S", "simulated seconds (default: the scenario's)", &duration);
     p.option("--rate", "HZ", "log records per second (default: the scenario's, 100)", &rate);
     p.option("--seed", "N", "seed of the object's start jitter (default: the scenario's)", &seed);
+    p.option("--max-steps", "N",
+             "refuse a simulation of more physics steps than N (default 2000000: 2000 s at 1 ms)",
+             &max_steps);
     p.flag("-q,--quiet", "no summary on stdout", &quiet);
     if (!p.parse(args)) return 0;
     if (output.empty()) throw UsageError("-o LOG.jsonl is required");
-    if (p.given("--duration") && !(duration > 0)) throw UsageError("--duration must be positive");
-    if (p.given("--rate") && !(rate > 0)) throw UsageError("--rate must be positive");
+    if (p.given("--duration") && !(duration > 0 && std::isfinite(duration)))
+        throw UsageError("--duration must be positive and finite");
+    if (p.given("--rate") && !(rate > 0 && std::isfinite(rate)))
+        throw UsageError("--rate must be positive and finite");
+    if (!(max_steps >= 1 && max_steps <= 1e15)) throw UsageError("--max-steps must be 1..1e15");
     if (p.given("--seed") && seed < 0) throw UsageError("--seed must be >= 0");
 #ifndef BLANCH_HAVE_MUJOCO
     (void)quiet;
@@ -53,7 +61,9 @@ int cmd_simulate(const Args& args) {
     if (rate > 0) sc.rate_hz = rate;
     if (seed >= 0) sc.seed = unsigned(seed);
     GltfAsset asset = load_gltf(source_dir() + "/scenes/assets/hand/right.glb");
-    sim::SimResult r = sim::simulate(sc, asset);
+    sim::simulation_schedule(sc,
+                             long(max_steps));  // refuse an oversized run before building anything
+    sim::SimResult r = sim::simulate(sc, asset, {}, long(max_steps));
     sim::write_trace(output, r);
     std::filesystem::path plot = std::filesystem::path(output).replace_extension(".png");
     sim::write_simulation_plot(plot.string(), r,

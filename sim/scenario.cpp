@@ -2,6 +2,7 @@
 #include "sim/scenario.h"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -13,6 +14,10 @@ namespace blanch::sim {
 namespace {
 
 using nlohmann::json;
+
+constexpr double kMaxGripN = 1000;      // a hand's grip is tens of newtons
+constexpr double kMaxTimeS = 1e6;       // key times
+constexpr double kMaxTimestepS = 0.01;  // MuJoCo's contacts diverge beyond ~10 ms
 
 struct Reader {
     const std::string& path;
@@ -41,6 +46,19 @@ struct Reader {
         if (!(v > 0)) fail("'" + key + "' must be positive (got " + j.dump() + ")");
         return v;
     }
+    // A number within a physical range [lo, hi] (the unit is in the key's name).
+    double in_range(const json& j, const std::string& key, double lo, double hi) const {
+        double v = number(j, key);
+        if (!(v >= lo && v <= hi))
+            fail("'" + key + "' must be in [" + short_number(lo) + ", " + short_number(hi) +
+                 "] (got " + j.dump() + ")");
+        return v;
+    }
+    static std::string short_number(double x) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%g", x);
+        return b;
+    }
     std::vector<double> numbers(const json& j, const std::string& key, size_t n) const {
         if (!j.is_array() || j.size() != n)
             fail("'" + key + "' must be an array of " + std::to_string(n) + " numbers");
@@ -49,8 +67,11 @@ struct Reader {
             v.push_back(number(j[i], key + "[" + std::to_string(i) + "]"));
         return v;
     }
-    Vec3 vec3(const json& j, const std::string& key) const {
+    Vec3 vec3(const json& j, const std::string& key, double bound) const {
         auto v = numbers(j, key, 3);
+        for (double x : v)
+            if (std::abs(x) > bound)
+                fail("'" + key + "' entries must be within +-" + short_number(bound));
         return Vec3(float(v[0]), float(v[1]), float(v[2]));
     }
 };
@@ -74,7 +95,11 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     try {
         j = json::parse(text);
     } catch (const json::parse_error& e) {
-        throw InputError(path, std::string("not valid JSON: ") + e.what());
+        std::string msg = e.what();
+        if (auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
+        throw InputError(path, "not valid JSON: " + msg);
+    } catch (const json::exception&) {  // out_of_range.406: "1e999"
+        throw InputError(path, "not valid JSON: a number is out of range (beyond double)");
     }
     Scenario s;
     s.path = path;
@@ -103,15 +128,24 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
             ob.size_m =
                 r.numbers(o["size_m"], "object.size_m", ob.type == ObjectSpec::Type::Box ? 3 : 2);
             for (double v : ob.size_m)
-                if (!(v > 0)) r.fail("'object.size_m' entries must be positive");
+                if (!(v > 0 && v <= 1)) r.fail("'object.size_m' entries must be in (0, 1] m");
         }
-        if (o.contains("mass_kg")) ob.mass_kg = r.positive(o["mass_kg"], "object.mass_kg");
-        if (o.contains("friction")) ob.friction = r.positive(o["friction"], "object.friction");
-        if (o.contains("offset_m")) ob.offset_m = r.vec3(o["offset_m"], "object.offset_m");
+        if (o.contains("mass_kg")) {
+            ob.mass_kg = r.positive(o["mass_kg"], "object.mass_kg");
+            if (ob.mass_kg > 100) r.fail("'object.mass_kg' must be at most 100 kg");
+        }
+        if (o.contains("friction")) {
+            ob.friction = r.positive(o["friction"], "object.friction");
+            if (ob.friction > 100) r.fail("'object.friction' must be at most 100");
+        }
+        if (o.contains("offset_m")) ob.offset_m = r.vec3(o["offset_m"], "object.offset_m", 1.0);
         if (o.contains("rotation_xyzw")) {
             auto q = r.numbers(o["rotation_xyzw"], "object.rotation_xyzw", 4);
             double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-            if (!(n > 0)) r.fail("'object.rotation_xyzw' must be a non-zero quaternion");
+            // 1e200 squares to inf: a quaternion is a rotation only near unit length.
+            if (!(n > 0.5 && n < 2.0))
+                r.fail("'object.rotation_xyzw' must be a unit quaternion [x, y, z, w] (length " +
+                       Reader::short_number(n) + ")");
             for (int i = 0; i < 4; ++i) ob.rotation_xyzw[i] = q[i] / n;
         }
     }
@@ -119,13 +153,18 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
         const json& g = j["grip"];
         s.grip.clear();
         if (g.is_number()) {
-            s.grip.push_back({0.0, r.number(g, "grip")});
+            s.grip.push_back({0.0, r.in_range(g, "grip", 0, kMaxGripN)});
         } else {
             if (!g.is_array() || g.empty())
                 r.fail("'grip' must be a number or an array of [time_s, grip_n] pairs");
             for (size_t i = 0; i < g.size(); ++i) {
                 auto p = r.numbers(g[i], "grip[" + std::to_string(i) + "]", 2);
-                if (p[1] < 0) r.fail("'grip[" + std::to_string(i) + "]' grip must be >= 0");
+                if (p[1] < 0 || p[1] > kMaxGripN)
+                    r.fail("'grip[" + std::to_string(i) + "]' grip must be in [0, " +
+                           Reader::short_number(kMaxGripN) + "] N");
+                if (p[0] < 0 || p[0] > kMaxTimeS)
+                    r.fail("'grip[" + std::to_string(i) + "]' time must be in [0, " +
+                           Reader::short_number(kMaxTimeS) + "] s");
                 if (!s.grip.empty() && !(p[0] > s.grip.back().first))
                     r.fail("'grip' times must increase (at grip[" + std::to_string(i) + "])");
                 s.grip.push_back({p[0], p[1]});
@@ -139,27 +178,39 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
                {"start_s", "end_s", "stiffness_n_per_m", "damping_ns_per_m", "attach_local_m",
                 "pull_m"});
         SpringSpec spec;
-        if (sp.contains("start_s")) spec.start_s = r.number(sp["start_s"], "spring.start_s");
-        if (sp.contains("end_s")) spec.end_s = r.number(sp["end_s"], "spring.end_s");
+        if (sp.contains("start_s"))
+            spec.start_s = r.in_range(sp["start_s"], "spring.start_s", 0, kMaxTimeS);
+        if (sp.contains("end_s"))
+            spec.end_s = r.in_range(sp["end_s"], "spring.end_s", 0, kMaxTimeS);
         if (spec.end_s < spec.start_s) r.fail("'spring.end_s' must not be before 'spring.start_s'");
         if (sp.contains("stiffness_n_per_m"))
-            spec.stiffness_n_per_m = r.number(sp["stiffness_n_per_m"], "spring.stiffness_n_per_m");
+            spec.stiffness_n_per_m =
+                r.in_range(sp["stiffness_n_per_m"], "spring.stiffness_n_per_m", -1, 1e7);
         if (sp.contains("damping_ns_per_m"))
-            spec.damping_ns_per_m = r.number(sp["damping_ns_per_m"], "spring.damping_ns_per_m");
+            spec.damping_ns_per_m =
+                r.in_range(sp["damping_ns_per_m"], "spring.damping_ns_per_m", -1, 1e6);
         if (spec.stiffness_n_per_m < 0 || spec.damping_ns_per_m < 0)
             r.fail("'spring' stiffness and damping must be >= 0");
         if (sp.contains("attach_local_m"))
-            spec.attach_local_m = r.vec3(sp["attach_local_m"], "spring.attach_local_m");
-        if (sp.contains("pull_m")) spec.pull_m = r.vec3(sp["pull_m"], "spring.pull_m");
+            spec.attach_local_m = r.vec3(sp["attach_local_m"], "spring.attach_local_m", 1.0);
+        if (sp.contains("pull_m")) spec.pull_m = r.vec3(sp["pull_m"], "spring.pull_m", 10.0);
         s.spring = spec;
     }
+    // Durations and rates are bounded again by the step count when the simulation is
+    // scheduled (simulation_schedule, --max-steps); the time step by what MuJoCo's contacts
+    // can integrate.
     if (j.contains("duration_s")) s.duration_s = r.positive(j["duration_s"], "duration_s");
     if (j.contains("rate_hz")) s.rate_hz = r.positive(j["rate_hz"], "rate_hz");
-    if (j.contains("timestep_s")) s.timestep_s = r.positive(j["timestep_s"], "timestep_s");
-    if (j.contains("gravity_m_s2")) s.gravity_m_s2 = r.number(j["gravity_m_s2"], "gravity_m_s2");
+    if (j.contains("timestep_s")) {
+        s.timestep_s = r.positive(j["timestep_s"], "timestep_s");
+        if (s.timestep_s > kMaxTimestepS)
+            r.fail("'timestep_s' must be at most " + Reader::short_number(kMaxTimestepS) +
+                   " s (contacts need small steps; got " + j["timestep_s"].dump() + ")");
+    }
+    if (j.contains("gravity_m_s2"))
+        s.gravity_m_s2 = r.in_range(j["gravity_m_s2"], "gravity_m_s2", -1000, 1000);
     if (j.contains("jitter_m")) {
-        s.jitter_m = r.number(j["jitter_m"], "jitter_m");
-        if (s.jitter_m < 0) r.fail("'jitter_m' must be >= 0");
+        s.jitter_m = r.in_range(j["jitter_m"], "jitter_m", 0, 0.01);
     }
     if (j.contains("seed")) {
         if (!j["seed"].is_number_integer() || j["seed"].get<long long>() < 0)

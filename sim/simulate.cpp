@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
+#include "core/error.h"
 #include "sim/grip_controller.h"
 #include "sim/mujoco_world.h"
 #include "sim/reference_grasp.h"
@@ -44,10 +46,38 @@ void apply_spring(const SpringSpec& s, const World& w, int body, Vec3 start_m, d
 
 }  // namespace
 
-SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains& gains) {
+SimSchedule simulation_schedule(const Scenario& sc, long max_steps) {
+    if (!(sc.duration_s > 0) || !(sc.rate_hz > 0) || !(sc.timestep_s > 0) ||
+        !std::isfinite(sc.duration_s) || !std::isfinite(sc.rate_hz) ||
+        !std::isfinite(sc.timestep_s))
+        throw InputError(sc.path, "duration, rate and time step must be finite and positive");
+    SimSchedule k;
+    const double interval = 1.0 / sc.rate_hz;
+    const double per = std::ceil(interval / sc.timestep_s - 1e-9);
+    const double steps = std::round(sc.duration_s / interval * per);
+    auto fmt = [](double x) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%g", x);
+        return std::string(b);
+    };
+    if (!(per <= double(max_steps)) || !(steps <= double(max_steps)))
+        throw InputError(sc.path, "the simulation needs " + fmt(std::max(per, steps)) +
+                                      " steps (duration " + fmt(sc.duration_s) + " s, log rate " +
+                                      fmt(sc.rate_hz) + " Hz, time step <= " + fmt(sc.timestep_s) +
+                                      " s); the limit is " + fmt(double(max_steps)) +
+                                      " (--max-steps)");
+    k.steps_per_record = long(std::max(per, 1.0));
+    k.timestep_s = interval / double(k.steps_per_record);
+    k.steps = std::max(1L, long(steps));
+    return k;
+}
+
+SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains& gains,
+                   long max_steps) {
+    const SimSchedule schedule = simulation_schedule(sc, max_steps);
     HandModel hand = build_hand_model(asset, gains);
     WorldOptions opt;
-    opt.timestep_s = sc.timestep_s;
+    opt.timestep_s = schedule.timestep_s;
     opt.object_position_m = Vec3(-1, 0, 0);  // out of the way while the grasp is designed
     GraspFrame frame;
     {
@@ -94,11 +124,11 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
                                     R[3 * i + 1] * a.y + R[3 * i + 2] * a.z);
     }
 
-    const long steps = std::lround(sc.duration_s / sc.timestep_s);
-    const long log_every = std::max(1L, std::lround(1.0 / (sc.rate_hz * sc.timestep_s)));
+    const long steps = schedule.steps, log_every = schedule.steps_per_record;
+    const double dt = schedule.timestep_s;
     auto t0 = std::chrono::steady_clock::now();
     for (long step = 0; step <= steps; ++step) {
-        const double t = double(step) * sc.timestep_s;
+        const double t = double(step) * dt;
         const double grip = sc.grip_at(t);
         mj_step1(m, d);  // kinematics and collision at time t
         mju_zero(d->qfrc_applied, m->nv);
@@ -107,13 +137,16 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
         // Sample this state before integrating: mj_step2 solves the contact forces at time t
         // and advances qpos, leaving d->contact, efc_force and xquat at time t.
         std::vector<double> hinge(hand.hinges.size());
-        bool log = step % log_every == 0;
+        // Every record interval, and the last step (the duration, when it is not a whole
+        // number of intervals).
+        bool log = step % log_every == 0 || step == steps;
         if (log)
             for (size_t h = 0; h < hinge.size(); ++h) hinge[h] = d->qpos[ctl.qpos_address(h)];
         mj_step2(m, d);
         if (!log) continue;
         SimSample s;
-        s.t_s = double(step / log_every) / sc.rate_hz;
+        // k / rate exactly on the grid (1.0 at 300 Hz, not 300 * (1/300) rounded).
+        s.t_s = step % log_every == 0 ? double(step / log_every) / sc.rate_hz : t;
         s.grip_n = grip;
         for (int c = 0; c < d->ncon; ++c) {
             const mjContact& con = d->contact[c];

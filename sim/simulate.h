@@ -17,6 +17,23 @@
 
 namespace blanch::sim {
 
+/// Physics steps one simulation may take unless the user allows more (`--max-steps`): 2e6 is
+/// 2000 s at the default 1 ms step, a few hours of wall time.
+constexpr long kDefaultMaxSimSteps = 2'000'000;
+
+/// How a scenario is stepped. The physics step is the scenario's `timestep_s` shortened so
+/// that a whole number of steps fits one log interval (1 / rate_hz); records are then at
+/// exactly k / rate_hz, and the last one at the duration.
+struct SimSchedule {
+    double timestep_s = 0;
+    long steps_per_record = 1;
+    long steps = 0;  // duration / timestep_s, rounded
+};
+
+/// The schedule of a scenario. Throws InputError naming the scenario when the step count
+/// (duration / step, or one log interval / step) exceeds `max_steps`, before anything runs.
+SimSchedule simulation_schedule(const Scenario& scenario, long max_steps);
+
 struct SimSample {
     double t_s = 0;
     double grip_n = 0;
@@ -39,7 +56,8 @@ struct SimResult {
 
 /// Runs `scenario` (duration, rate and seed as in the scenario) on the hand `asset`.
 /// Deterministic for a given scenario and seed. Throws std::runtime_error if MuJoCo fails.
-SimResult simulate(const Scenario& scenario, const GltfAsset& asset, const JointGains& gains = {});
+SimResult simulate(const Scenario& scenario, const GltfAsset& asset, const JointGains& gains = {},
+                   long max_steps = kDefaultMaxSimSteps);
 
 /// Distance the object's centre fell along gravity between the first and last sample (m).
 double object_drop_m(const SimResult& r);
