@@ -30,7 +30,13 @@ int cmd_trace(const Args& args) {
     p.option("--frames", "A-B", "render only frames A to B (inclusive, from 1)", &t.frames);
     p.flag("--no-filter", "render the raw forces (no viscosity filter)", &no_filter);
     p.flag("--dry-run", "print the frames and which are finished; render nothing", &t.dry_run);
+    double max_frames = double(kDefaultMaxTraceFrames);
+    p.option("--max-frames", "N", "refuse a sequence of more than N frames (default 100000)",
+             &max_frames);
     if (!p.parse(args)) return 0;
+    if (!(max_frames >= 1 && max_frames <= 2147483647.0))
+        throw UsageError("--max-frames must be 1..2147483647");
+    t.max_frames = long(max_frames);
     if (t.log_path.empty()) throw UsageError("--log LOG is required");
     if (o.output.empty()) throw UsageError("-o DIR is required");
     if (!o.forces.empty()) throw UsageError("--force makes no sense for trace: the log gives them");

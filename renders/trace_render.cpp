@@ -137,7 +137,7 @@ TraceRenderResult render_trace(const Job& job, const TraceRenderOptions& o, std:
     std::vector<FingerForces> filtered = filter_forces(trace, o.filter);
     Pose rest;
     for (const std::string& j : trace_joint_names(trace)) rest[j] = joint_rest_rotation(asset, j);
-    result.frames = sample_trace(trace, filtered, o.fps, rest);
+    result.frames = sample_trace(trace, filtered, o.fps, rest, o.max_frames);
     std::vector<size_t> fingers = pressed_fingers(trace);
 
     std::vector<SequenceFrame> seq;

@@ -29,6 +29,7 @@ struct TraceRenderOptions {
     std::string frames;  // "A-B", "A", or "" for all
     bool filter = true;  // false: raw forces (--no-filter)
     bool dry_run = false;
+    long max_frames = kDefaultMaxTraceFrames;  // --max-frames
     RenderOptions render;
 };
 

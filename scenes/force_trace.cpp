@@ -51,6 +51,8 @@ std::string finger_list() {
     return s;
 }
 
+constexpr double kMaxForceN = 1e4;
+
 class Checker {
   public:
     Checker(std::string path, const std::vector<std::string>& joints)
@@ -66,6 +68,9 @@ class Checker {
     double force(double v, int line, const std::string& finger) const {
         finite(v, line, "force on " + finger);
         if (v < 0) throw error(line, "force on " + finger + " is negative (" + fmt(v) + " N)");
+        if (v > kMaxForceN)
+            throw error(line, "force on " + finger + " is " + fmt(v) + " N, more than the " +
+                                  fmt(kMaxForceN) + " N a fingertip can press");
         return v;
     }
     int finger(const std::string& name, int line) const {

@@ -3,16 +3,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 
+#include "core/error.h"
+
 namespace blanch {
 
-int trace_frame_count(const ForceTrace& trace, double fps) {
+int trace_frame_count(const ForceTrace& trace, double fps, long max_frames) {
     if (!(fps > 0) || !std::isfinite(fps)) throw std::invalid_argument("fps must be > 0");
     if (trace.records.empty()) return 0;
-    double span_s = trace.records.back().time_s - trace.records.front().time_s;
-    return 1 + int(std::floor(span_s * fps + 1e-9));
+    const double span_s = trace.records.back().time_s - trace.records.front().time_s;
+    // In double: a span of 1e9 s at 30 fps overflowed an int (and read as "0 frames").
+    const double frames = 1 + std::floor(span_s * fps + 1e-9);
+    if (!(frames <= double(max_frames))) {
+        char what[256];
+        std::snprintf(what, sizeof what,
+                      "the trace spans %g s: %.15g frames at %g fps, more than the limit of %ld "
+                      "(--max-frames)",
+                      span_s, frames, fps, max_frames);
+        throw InputError(trace.path, what);
+    }
+    return int(frames);
 }
 
 std::vector<std::string> trace_joint_names(const ForceTrace& trace) {
@@ -34,7 +47,7 @@ bool same_pose(const Pose& a, const Pose& b) {
 
 std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
                                      const std::vector<FingerForces>& filtered, double fps,
-                                     const Pose& rest) {
+                                     const Pose& rest, long max_frames) {
     const auto& rec = trace.records;
     if (filtered.size() != rec.size())
         throw std::invalid_argument("sample_trace: one filtered force per record");
@@ -52,7 +65,7 @@ std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
             held[j][i] = q;
         }
     }
-    const int count = trace_frame_count(trace, fps);
+    const int count = trace_frame_count(trace, fps, max_frames);
     const double t0 = rec.front().time_s;
     std::vector<TraceFrame> frames(size_t(std::max(count, 0)));
     size_t seg = 0;  // records seg, seg + 1 bracket the frame time

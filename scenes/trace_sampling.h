@@ -21,15 +21,21 @@ struct TraceFrame {
     Pose pose;                // every joint the trace names; empty if it names none
 };
 
+/// Frames one sequence may have unless the user allows more (`--max-frames`): 100000 is
+/// 55 minutes at 30 fps.
+constexpr long kDefaultMaxTraceFrames = 100000;
+
 /// Number of frames of a trace at `fps`: 1 + floor((t_last - t0) * fps), with a tolerance
-/// of 1e-9 frames for times written in decimal.
-int trace_frame_count(const ForceTrace& trace, double fps);
+/// of 1e-9 frames for times written in decimal. Throws InputError naming the trace, with the
+/// frame count, when it exceeds `max_frames` (at most INT_MAX).
+int trace_frame_count(const ForceTrace& trace, double fps,
+                      long max_frames = kDefaultMaxTraceFrames);
 
 /// All frames. `filtered` is filter_forces(trace, ...) (one entry per record); `rest` holds
 /// the rest rotation of each joint the trace names (joint_rest_rotation), identity if absent.
 std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
                                      const std::vector<FingerForces>& filtered, double fps,
-                                     const Pose& rest);
+                                     const Pose& rest, long max_frames = kDefaultMaxTraceFrames);
 
 /// The joints named by any record of the trace, sorted.
 std::vector<std::string> trace_joint_names(const ForceTrace& trace);
