@@ -34,8 +34,12 @@ int cmd_synth(const Args& args) {
     p.option("--bits", "B", "PNG bit depth, 8 or 16 (default 16)", &o.bits);
     if (!p.parse(args)) return 0;
     if (o.out_dir.empty()) throw UsageError("missing -o DIR (see blanch synth --help)");
-    if (std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2)
+    long long w = 0, h = 0;  // wide, so a huge size is refused rather than wrapped
+    if (std::sscanf(size.c_str(), "%lldx%lld", &w, &h) != 2)
         throw UsageError("--size: expected WxH, got '" + size + "'");
+    if (w > 1000000 || h > 1000000) throw UsageError("--size " + size + " is far too large");
+    o.width = int(w);
+    o.height = int(h);
     if (seed < 0 || seed != double(uint64_t(seed)))
         throw UsageError("--seed must be a non-negative integer");
     o.seed = uint64_t(seed);

@@ -15,9 +15,11 @@ static std::string trim(const std::string& s) {
     return s.substr(b, e - b + 1);
 }
 
-std::vector<CsvLine> split_csv_lines(const std::string& text) {
+std::vector<CsvLine> split_csv_lines(const std::string& raw_text) {
     std::vector<CsvLine> out;
-    std::istringstream in(text);
+    // A UTF-8 byte order mark (spreadsheets write one) is not part of the header.
+    std::istringstream in(raw_text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? raw_text.substr(3)
+                                                                      : raw_text);
     std::string raw;
     int number = 0;
     while (std::getline(in, raw)) {

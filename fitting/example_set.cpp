@@ -37,6 +37,10 @@ static double parse_force(const std::string& text, const std::string& file, int 
     if (!try_parse_number(text, &v) || v < 0)
         throw InputError(file, line,
                          "force_n '" + text + "' is not a finite non-negative number (newtons)");
+    // A fingertip presses tens of newtons; 1e300 N made the spline's system singular.
+    if (v > 1e4)
+        throw InputError(file, line,
+                         "force_n " + text + " N is more than the 10000 N a fingertip can press");
     return v;
 }
 

@@ -223,7 +223,13 @@ FitResult fit_model(const PreparedSet& ps, const FitOptions& options, int leave_
         std::vector<double> y(fr.used.size(), 0.0);
         if (k < m)
             for (size_t u = 0; u < fr.used.size(); ++u) y[u] = pca.coefficients[u][k];
-        model.splines[k] = PolyharmonicSpline::fit(forces, y);
+        try {
+            model.splines[k] = PolyharmonicSpline::fit(forces, y);
+        } catch (const std::runtime_error& e) {  // linalg: "singular linear system"
+            throw InputError(ps.set.force_source,
+                             std::string("the forces give no force-to-coefficient spline (") +
+                                 e.what() + "): forces too close together or too large?");
+        }
     }
 
     for (size_t u = 0; u < fr.used.size(); ++u) {

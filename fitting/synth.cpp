@@ -186,7 +186,13 @@ void write_synthetic_set(const SynthOptions& o) {
     if (o.subject < 1 || o.subject > kSynthSubjects)
         throw UsageError("--subject must be 1, 2 or 3");
     if (o.width < 16 || o.height < 16) throw UsageError("--size must be at least 16x16");
-    if (o.count < 2) throw UsageError("--count must be at least 2");
+    // A pixel budget before anything is allocated: 8192x8192 is far beyond any capture the
+    // fit analyses (it downsamples to --resolution), and a few GB of working images.
+    if (o.width > 16384 || o.height > 16384 || double(o.width) * o.height > 8192.0 * 8192.0)
+        throw UsageError("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                         " is more than the 67 M pixels (8192x8192) a synthetic capture may have");
+    if (o.count < 2 || o.count > 1000) throw UsageError("--count must be 2..1000");
+    if (!(o.max_force_n <= 1e4)) throw UsageError("--max-force must be at most 10000 N");
     if (o.bits != 8 && o.bits != 16) throw UsageError("--bits must be 8 or 16");
     if (o.noise < 0 || o.jitter_px < 0 || o.drift < 0 || o.drift >= 0.5 || o.max_force_n <= 0)
         throw UsageError("--noise, --jitter must be >= 0, --drift in [0, 0.5), --max-force > 0");

@@ -134,3 +134,19 @@ TEST(BadInput, UsageErrorsExitTwo) {
     EXPECT_EQ(fixture::run_blanch("synth --size 12").exit_code, 2);
     EXPECT_EQ(fixture::run_blanch("fit --help").exit_code, 0);
 }
+
+TEST(BadInput, ForcesCsvWithAUtf8BomIsAccepted) {
+    std::string dir = copy_of_tiny_set("bom");
+    std::string csv = blanch::read_text_file(dir + "/forces.csv");
+    write_forces(dir, "\xEF\xBB\xBF" + csv);
+    EXPECT_EQ(read_example_set(dir).examples.size(), 3u);
+}
+
+TEST(BadInput, ForceOf1e300NewtonsNamesTheLine) {
+    std::string dir = copy_of_tiny_set("huge_force");
+    write_forces(dir, "image,force_n\nex00.png,0\nex01.png,1e300\nex02.png,1e301\n");
+    blanch::InputError e = api_error(dir);
+    EXPECT_EQ(e.file(), dir + "/forces.csv");
+    EXPECT_EQ(e.line(), 3);
+    expect_cli_error(dir, dir + "/forces.csv:3:");
+}
