@@ -17,7 +17,7 @@ void JobOverrides::add_to(ArgParser& p) {
     p.option("--spp", "N", "samples per pixel", &spp);
     p.option("--res", "WxH", "image resolution", &res);
     p.option("--seed", "S", "random seed", &seed);
-    p.option("--threads", "N", "worker threads (default: all cores)", &threads);
+    p.option("--threads", "N", "worker threads; 0 (the default) uses all cores", &threads);
     p.option("--mode", "MODE", "skin mode for every skin material: naive, shader or subsurface",
              &mode);
     p.option("--force", "FINGER=N", "force on a finger in newtons (repeatable), e.g. index=10",
@@ -51,11 +51,13 @@ Job load_job_with_overrides(const JobOverrides& o) {
         throw UsageError("--mode: expected naive, shader or subsurface, got '" + o.mode + "'");
     job.skin_mode_override = o.mode;
     for (const auto& f : o.forces) apply_force_override(job, f);
-    if (o.spp != -1 && o.spp < 1)
+    // Sentinels are outside int's usable range so that "--spp -1" is refused, not ignored.
+    if (o.spp != kNotGiven && o.spp < 1)
         throw UsageError("--spp must be >= 1, got " + std::to_string(o.spp));
-    if (o.spp != -1) job.render.spp = o.spp;
-    if (o.seed != -1 && o.seed < 0) throw UsageError("--seed must be >= 0");
-    if (o.seed >= 0) job.render.seed = uint32_t(o.seed);
+    if (o.spp != kNotGiven) job.render.spp = o.spp;
+    if (o.seed != kNotGiven && o.seed < 0)
+        throw UsageError("--seed must be >= 0, got " + std::to_string(o.seed));
+    if (o.seed != kNotGiven) job.render.seed = uint32_t(o.seed);
     if (o.threads < 0) throw UsageError("--threads must be >= 0");
     if (!o.res.empty()) {
         int w = 0, h = 0;

@@ -11,13 +11,16 @@
 
 namespace blanch::cli {
 
+/// An option value meaning "not given" (INT_MIN: no user types it, unlike -1).
+constexpr int kNotGiven = -2147483647 - 1;
+
 struct JobOverrides {
     std::string job_path;  // empty: the built-in default job
     std::string output;
-    int spp = -1;     // -1: the job's
-    std::string res;  // "WxH"
-    int seed = -1;    // -1: the job's
-    int threads = 0;
+    int spp = kNotGiven;   // kNotGiven: the job's
+    std::string res;       // "WxH"
+    int seed = kNotGiven;  // kNotGiven: the job's
+    int threads = 0;       // 0: all cores
     bool quiet = false;
     std::string mode;                 // skin mode override
     std::vector<std::string> forces;  // "finger=newtons", repeatable
