@@ -1,0 +1,35 @@
+// Command-line numbers at the edge: --spp -1 and --seed -1 are refused (the "not given"
+// sentinel once was -1, so they were silently ignored), synth --size huge is refused before
+// anything is allocated; each exits 2 within a second of CPU.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support/cli_run.h"
+
+namespace fs = std::filesystem;
+
+TEST(BadCli, NegativeSppSeedAndThreadsAreRefused) {
+    const std::string out = (fs::temp_directory_path() / "blanch_bad_cli.exr").string();
+    for (const char* args : {"--spp -1", "--spp 0", "--seed -1", "--threads -1"}) {
+        auto r =
+            blanch::testing::run_blanch(std::string("render -q --res 4x4 ") + args + " -o " + out);
+        EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+        EXPECT_NE(r.err.find(std::string(args).substr(0, std::string(args).find(' '))),
+                  std::string::npos)
+            << args << ": " << r.err;
+        EXPECT_LT(r.cpu_seconds, 1.0) << args;
+    }
+}
+
+TEST(BadCli, HugeSynthSizeIsRefusedBeforeAllocating) {
+    const std::string dir = (fs::temp_directory_path() / "blanch_bad_cli_synth").string();
+    for (const char* size : {"100000x100000", "99999999999x16", "10000x10000"}) {
+        auto r = blanch::testing::run_blanch("synth -o " + dir + " --size " + size);
+        EXPECT_EQ(r.code, 2) << size << ": " << r.err;
+        EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
+        EXPECT_LT(r.cpu_seconds, 1.0) << size;
+    }
+    EXPECT_FALSE(fs::exists(dir + "/forces.csv"));
+}
