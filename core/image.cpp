@@ -5,16 +5,30 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/color.h"
 #include "core/error.h"
 #include "core/image_input.h"
+#include "core/png_reader.h"
 
 namespace blanch {
 namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+
+bool is_png_file(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    char magic[8] = {};
+    f.read(magic, 8);
+    return f && std::memcmp(magic, "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
+}  // namespace
 
 std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
     if (!std::filesystem::exists(path)) throw InputError(path, "no such file");
@@ -27,6 +41,10 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
 }
 
 Image read_image(const std::string& path, bool to_linear) {
+    // A corrupt or truncated PNG is told by our own decoder first: through OIIO, libpng prints
+    // its raw "libpng error:" lines on stderr before blanch's message. (PNGs the fast decoder
+    // leaves to OIIO, e.g. interlaced ones, are not checked twice.)
+    if (is_png_file(path)) read_png_fast(path);
     auto in = open_image_input(path);
     const OIIO::ImageSpec& spec = in->spec();
     Image img(spec.width, spec.height, spec.nchannels);
