@@ -4,6 +4,9 @@
 #   ./build.sh test     set up + build + run every test through ctest
 #   ./build.sh setup    only install missing Debian packages
 #   ./build.sh build    set up + build
+#   ./build.sh sanitize set up + build an ASan + UBSan tree in build-san/ and run every test there
+#   ./build.sh fuzz [S] set up (with clang-14) + build the libFuzzer targets in build-fuzz/ and
+#                       run each for S seconds (default 60)
 # Idempotent: when everything is installed and built, each step is a no-op.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -12,6 +15,8 @@ PACKAGES=(cmake ninja-build g++ pkg-config
   libembree-dev libopenimageio-dev libopenexr-dev libosd-dev libtinygltf-dev libtbb-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libmujoco-dev libqhull-dev libdeflate-dev
   libcairo2-dev fonts-dejavu-core clang-format)
+# Only for ./build.sh fuzz: clang with libFuzzer and its sanitizer runtimes.
+FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 
 setup() {
   local missing=()
@@ -35,10 +40,71 @@ build() {
   cmake --build build --parallel "$(nproc)" "$@"
 }
 
+# ASan + UBSan (docs/testing.md): its own tree, -O1 with line tables, any undefined behaviour
+# fatal. LeakSanitizer is off (tests/sanitizer/lsan.supp says why); BLANCH_TEST_SCALE lets
+# the heaviest render tests shrink their images under the sanitizers' ~3x slow-down.
+sanitize() {
+  setup
+  if [ ! -f build-san/build.ninja ]; then
+    local flags="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    flags+=" -fno-omit-frame-pointer"
+    cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
+      -DCMAKE_CXX_FLAGS_SANITIZE="$flags -DNDEBUG" \
+      -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined"
+  fi
+  export ASAN_OPTIONS="detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  cmake --build build-san --parallel "$(nproc)"
+  ctest --test-dir build-san --output-on-failure --parallel "$(nproc)" "$@"
+}
+
+# libFuzzer (docs/testing.md, "Fuzzing"): the whole tree built by clang-14 with coverage
+# instrumentation and ASan + UBSan in build-fuzz/, one binary per tests/fuzz/fuzz_<name>.cpp.
+# Each runs for the given seconds from its committed seeds (tests/fuzz/corpus/<name>/) and
+# past findings (tests/fuzz/regressions/<name>/); what it learns goes to
+# build-fuzz/corpus/<name>/, a finding to build-fuzz/findings/<name>/, its log to
+# build-fuzz/logs/<name>.log. Exits 1 if any target found something.
+fuzz() {
+  local seconds="${1:-60}"
+  PACKAGES+=("${FUZZ_PACKAGES[@]}")
+  setup
+  if [ ! -f build-fuzz/build.ninja ]; then
+    local flags="-O1 -g1 -fsanitize=fuzzer-no-link,address,undefined"
+    flags+=" -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+    cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_COMPILER=clang++-14 \
+      -DCMAKE_CXX_FLAGS_FUZZ="$flags -DNDEBUG" \
+      -DCMAKE_EXE_LINKER_FLAGS_FUZZ="-fsanitize=address,undefined" -DBLANCH_FUZZ=ON
+  fi
+  local targets=() t
+  for f in tests/fuzz/fuzz_*.cpp; do
+    t=$(basename "$f" .cpp)
+    grep -q "^build $t:" build-fuzz/build.ninja && targets+=("$t")
+  done
+  cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]}"
+  local found=0 name
+  for t in "${targets[@]}"; do
+    name=${t#fuzz_}
+    mkdir -p "build-fuzz/corpus/$name" "build-fuzz/findings/$name" build-fuzz/logs
+    echo "build.sh: fuzzing $name for $seconds s" >&2
+    if ! UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" "build-fuzz/$t" \
+      "build-fuzz/corpus/$name" "tests/fuzz/corpus/$name" \
+      $([ -d "tests/fuzz/regressions/$name" ] && echo "tests/fuzz/regressions/$name") \
+      -max_total_time="$seconds" -timeout=10 -print_final_stats=1 \
+      -artifact_prefix="build-fuzz/findings/$name/" >"build-fuzz/logs/$name.log" 2>&1; then
+      found=1
+      echo "build.sh: $name: FINDING, see build-fuzz/logs/$name.log" >&2
+    fi
+    grep -E "^#[0-9]+ +DONE|stat::number_of_executed_units" "build-fuzz/logs/$name.log" >&2 || true
+  done
+  return $found
+}
+
 case "${1:-}" in
   setup) setup ;;
   build) build ;;
   render) build --target blanch; mkdir -p renders/out; ./build/blanch render "${@:2}" ;;
+  sanitize) sanitize "${@:2}" ;;
+  fuzz) fuzz "${@:2}" ;;
   test) build; ctest --test-dir build --output-on-failure --parallel "$(nproc)" "${@:2}" ;;
-  *) echo "usage: ./build.sh setup|build|render|test" >&2; exit 2 ;;
+  *) echo "usage: ./build.sh setup|build|render|test|sanitize|fuzz" >&2; exit 2 ;;
 esac

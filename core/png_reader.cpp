@@ -25,6 +25,7 @@
 #include <limits>
 #include <memory>
 #include <type_traits>
+#include <utility>
 
 #include "core/error.h"
 
@@ -378,15 +379,20 @@ void to_native_order(std::vector<uint16_t>& v) {
 std::optional<PngImage> read_png_fast(const std::string& path) {
     std::optional<std::vector<uint8_t>> file = read_if_png(path);
     if (!file) return std::nullopt;
+    return decode_png(std::move(*file), path);
+}
+
+std::optional<PngImage> decode_png(std::vector<uint8_t> file, const std::string& path) {
+    if (file.size() < 8 || std::memcmp(file.data(), kSignature, 8) != 0) return std::nullopt;
     Header h;
     std::pair<size_t, size_t> idat;
-    if (!gather_chunks(path, *file, &h, &idat)) return std::nullopt;
+    if (!gather_chunks(path, file, &h, &idat)) return std::nullopt;
     PngImage img;
     img.width = int(h.width);
     img.height = int(h.height);
     img.channels = h.channels();
     img.bits = h.bits;
-    const uint8_t* stream = file->data() + idat.first;
+    const uint8_t* stream = file.data() + idat.first;
     const size_t stream_size = idat.second - idat.first;
     if (h.bits == 8) {
         decode_into(path, stream, stream_size, h, img.u8);

@@ -32,4 +32,8 @@ struct PngImage {
 /// malformed IHDR, no IDAT, missing IEND, bad zlib data, or image data of the wrong size.
 std::optional<PngImage> read_png_fast(const std::string& path);
 
+/// The same on a whole file already in memory (`path` names it in errors): nullopt when
+/// `file` does not start with the PNG signature or is a PNG left to OpenImageIO.
+std::optional<PngImage> decode_png(std::vector<uint8_t> file, const std::string& path);
+
 }  // namespace blanch

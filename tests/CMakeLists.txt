@@ -52,3 +52,6 @@ if(CHECK_FORMAT)
     COMMAND ${CLANG_FORMAT} --dry-run --Werror ${FORMATTED_SOURCES}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endif()
+
+# Fuzz targets and their corpus replay tests (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -110,6 +111,7 @@ TEST(Progress, TerminalRedrawsOneLineAtMostTenTimesASecond) {
     std::fflush(stderr);
     int saved = dup(2);
     dup2(slave, 2);
+    const auto start = std::chrono::steady_clock::now();
     {
         Progress p("bake", 100, "samples", false);
         for (int i = 0; i < 100; ++i) {  // about 0.5 s
@@ -118,6 +120,9 @@ TEST(Progress, TerminalRedrawsOneLineAtMostTenTimesASecond) {
         }
         p.finish();
     }
+    // About 0.5 s, more on a loaded machine or under the sanitizers: the bound is the rate.
+    const double elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fflush(stderr);
     dup2(saved, 2);
     close(saved);
@@ -130,7 +135,8 @@ TEST(Progress, TerminalRedrawsOneLineAtMostTenTimesASecond) {
     size_t bars = 0;
     for (size_t at = 0; (at = out.find("\rbake [", at)) != std::string::npos; ++at) ++bars;
     EXPECT_GE(bars, 2u) << out;
-    EXPECT_LE(bars, 8u) << out;  // 0.5 s at <= 10 redraws/s, with slack for slow machines
+    // <= 10 redraws/s, with the slack the original 0.5 s bound of 8 had
+    EXPECT_LE(bars, size_t(elapsed_s * 10) + 3) << out;
     EXPECT_NE(out.find("%  elapsed "), std::string::npos) << out;
     EXPECT_NE(out.find("  ETA "), std::string::npos) << out;
     EXPECT_NE(out.find(" M samples/s"), std::string::npos) << out;
