@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -183,6 +184,40 @@ TEST(TraceRender, ForceRampWhitensTheIndexTip) {
     };
     EXPECT_EQ(dq_sum(1), 0.0);
     EXPECT_GT(dq_sum(2), 0.0);
+
+    // Sign-aware: pressing WHITENS. Blood leaves (the hemoglobin change dq sums negative; some
+    // pixels around the pressed area gain a little), and the shader albedo AOV (the paper's Figure
+    // 10 colour, from the same first hits in both frames: same pixels, same seeds) gets lighter
+    // where blood left, in every channel. Catches (docs/testing.md): a force mapped to the
+    // wrong sign of the coefficients, exp(+dq σh) in place of exp(−dq σh), a σh of the wrong
+    // sign: each changes something (the |dq| test above still passes) but darkens.
+    Image a = frame(dir, 1), b = frame(dir, 2);
+    auto channel = [&](const Image& img, const std::string& name) {
+        for (int c = 0; c < img.channels; ++c)
+            if (img.channel_names[size_t(c)] == name) return c;
+        ADD_FAILURE() << "no channel " << name;
+        return 0;
+    };
+    const int dq = channel(b, "dq");
+    const int sh[3] = {channel(a, "shader.R"), channel(a, "shader.G"), channel(a, "shader.B")};
+    double signed_dq = 0, lighter[3] = {0, 0, 0};
+    int losing = 0, gaining = 0;
+    for (size_t p = 0; p < size_t(b.width) * b.height; ++p) {
+        float d = b.pixels[p * b.channels + size_t(dq)];
+        signed_dq += d;
+        if (d < 0) ++losing;
+        if (d > 0) ++gaining;
+        if (d >= 0) continue;
+        for (int k = 0; k < 3; ++k)
+            lighter[k] +=
+                b.pixels[p * b.channels + size_t(sh[k])] - a.pixels[p * a.channels + size_t(sh[k])];
+    }
+    std::printf(
+        "  dq: sum %.4f, %d pixels losing blood, %d gaining; shader albedo change where "
+        "blood left: %.4f %.4f %.4f\n",
+        signed_dq, losing, gaining, lighter[0], lighter[1], lighter[2]);
+    EXPECT_LT(signed_dq, 0.0);
+    for (int k = 0; k < 3; ++k) EXPECT_GT(lighter[k], 0.0) << "channel " << k;
 }
 
 TEST(TraceRender, BadLogExitsTwoNamingTheLine) {
