@@ -6,9 +6,13 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "core/cpu_time.h"
+#include "core/error.h"
 #include "core/filter.h"
 #include "core/progress.h"
 
@@ -23,7 +27,38 @@ const char* const kChannels[] = {"R",        "G",        "B",   "A",     "albedo
 constexpr int kNumChannels = 16;
 }  // namespace
 
+double render_memory_bytes(int width, int height, size_t triangles) {
+    const double film = double(width) * double(height) * kNumChannels * sizeof(float);
+    return 2 * film + 200.0 * double(triangles);
+}
+
+void check_render_memory(double needed, double available) {
+    if (available < 0) {
+        std::ifstream meminfo("/proc/meminfo");
+        std::string key;
+        double kb = 0;
+        std::string unit;
+        while (meminfo >> key >> kb >> unit)
+            if (key == "MemAvailable:") {
+                available = kb * 1024;
+                break;
+            }
+        if (available < 0) return;  // unknown: no check
+    }
+    if (needed > available) {
+        char what[256];
+        std::snprintf(what, sizeof what,
+                      "the render needs about %.1f GB (film of 16 float channels, a copy to "
+                      "write it, and the BVH), more than the %.1f GB of memory available; lower "
+                      "the resolution (--res)",
+                      needed / 1e9, available / 1e9);
+        throw InputError("", what);
+    }
+}
+
 RenderResult render_image(const Scene& scene, const RenderSettings& rs, const RenderOptions& opt) {
+    check_render_memory(
+        render_memory_bytes(rs.width, rs.height, scene.geometry->mesh().triangle_count()));
     int threads = opt.threads > 0 ? opt.threads : int(tbb::info::default_concurrency());
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
     RenderResult result;

@@ -35,6 +35,16 @@ struct RenderResult {
     RenderStats stats;
 };
 
+/// Bytes a render of `width` x `height` over `triangles` needs at its peak: the film (16 float
+/// channels), a copy of it for writing, and the BVH and mesh (about 200 bytes a triangle).
+double render_memory_bytes(int width, int height, size_t triangles);
+
+/// Throws InputError (no file: the job as a whole) when `needed` exceeds `available` bytes,
+/// with both figures, before anything is allocated. `available` < 0: MemAvailable from
+/// /proc/meminfo (no check when it cannot be read).
+void check_render_memory(double needed, double available = -1);
+
+/// Renders the scene; checks the memory estimate first (check_render_memory).
 RenderResult render_image(const Scene& scene, const RenderSettings& settings,
                           const RenderOptions& options);
 
