@@ -3,17 +3,19 @@
 // extinction coefficients of an isotropic medium (docs/subsurface.md).
 //
 // Two published inversions, per channel:
-//  * d'Eon, "A Hitchhiker's Guide to Multiple Scattering", eq. 53.7 (current Cycles for g = 0):
+//  * van de Hulst's approximation of the half-space albedo, inverted and fitted by Kulla and
+//    Conty ("Revisiting Physically Based Shading at Imageworks", SIGGRAPH 2017 course; reprinted
+//    as eq. 53.7 of d'Eon's "A Hitchhiker's Guide to Multiple Scattering", hence the names here):
 //    s = 4.09712 + 4.20863 A − sqrt(9.59217 + 41.6808 A + 17.7126 A²), α = 1 − s², σt = 1/mfp.
 //  * Chiang, Kutz and Burley 2016, "Practical and Controllable Subsurface Scattering for
 //    Production Path Tracing" (Cycles before 2022): α = 1 − exp(A (−5.09406 + A (2.61188 −
 //    4.31805 A))), σt = 1 / (d s) with s = 1.9 − A + 3.5 (A − 0.8)².
 // Both are fits to the albedo of an index-matched semi-infinite medium under DIFFUSE
-// (cosine-weighted) illumination. d'Eon's is the default: against the exact half-space albedo
-// (Chandrasekhar's H-function) and the walk's own slab test it is within 0.2 % for every A,
-// whereas Chiang's falls 3.3 % short at A = 0.9 (tests/bsdf/test_random_walk.cpp). It also keeps
-// the job's `mfp_mm` literally a mean free path (σt = 1/mfp); Chiang's d is a profile width
-// that shrinks the mean free path by s ∈ [1.03, 4.14].
+// (cosine-weighted) illumination. The van de Hulst / Kulla-Conty one is the default: against the
+// exact half-space albedo (Chandrasekhar's H-function) and the walk's own slab test it is within
+// 0.2 % for every A, whereas Chiang's falls 3.3 % short at A = 0.9
+// (tests/bsdf/test_random_walk.cpp). It also keeps the job's `mfp_mm` literally a mean free path
+// (σt = 1/mfp); Chiang's d is a profile width that shrinks the mean free path by s ∈ [1.03, 4.14].
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -23,7 +25,7 @@
 namespace blanch {
 
 enum class AlbedoInversion {
-    DEon,        // d'Eon, Hitchhiker's guide eq. 53.7 (default)
+    DEon,        // van de Hulst / Kulla-Conty 2017 (d'Eon's guide eq. 53.7); the default
     Chiang2016,  // Chiang, Kutz, Burley 2016
 };
 
@@ -39,7 +41,8 @@ inline float clamp_albedo(float A) {
     return A >= 0.0f ? std::min(A, 1.0f) : 0.0f;
 }
 
-/// d'Eon's single-scattering albedo α for diffuse albedo A (isotropic phase, g = 0).
+/// The van de Hulst / Kulla-Conty single-scattering albedo α for diffuse albedo A (isotropic
+/// phase, g = 0).
 inline float single_scattering_albedo_deon(float A) {
     A = clamp_albedo(A);
     float s = 4.09712f + 4.20863f * A - std::sqrt(9.59217f + 41.6808f * A + 17.7126f * A * A);

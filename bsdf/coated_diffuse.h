@@ -62,7 +62,8 @@ struct CoatedDiffuseBxDF {
         if (flip) wo = -wo;
         float p_coat = coat_probability(wo.z);
         Vec3 wi;
-        if (u1 < p_coat) {
+        bool coat = u1 < p_coat;
+        if (coat) {
             wi = reflect(wo, ggx().sample_visible(wo, u2));
         } else {
             wi = sample_cosine_hemisphere(u2);
@@ -72,7 +73,8 @@ struct CoatedDiffuseBxDF {
         if (!(pdf > 0)) return std::nullopt;
         Rgb weight = eval_upper(wo, wi) / pdf;
         if (!is_finite(weight)) return std::nullopt;
-        return BSDFSample{flip ? -wi : wi, weight, pdf};
+        BxDFFlags lobe = coat ? BxDFFlags::Glossy : BxDFFlags::Diffuse;
+        return BSDFSample{flip ? -wi : wi, weight, pdf, BxDFFlags::Reflection | lobe};
     }
 
     float pdf(Vec3 wo, Vec3 wi) const {

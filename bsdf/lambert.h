@@ -24,7 +24,7 @@ struct LambertBxDF {
         if (!(wi.z > 0)) return std::nullopt;  // on the rim: pdf 0
         float pdf = cosine_hemisphere_pdf(wi.z);
         if (wo.z < 0) wi.z = -wi.z;
-        return BSDFSample{wi, albedo, pdf};
+        return BSDFSample{wi, albedo, pdf, BxDFFlags::Reflection | BxDFFlags::Diffuse};
     }
 
     float pdf(Vec3 wo, Vec3 wi) const {

@@ -4,9 +4,9 @@
 //   reach surface: weight *= Tr(s)      / Σ_c p_c Q_c(s)
 // Classical sampling (isotropic direction, distance ∝ σt_c e^{−σt_c t}) has q_c = σt_c Tr_c(t),
 // Q_c = Tr_c(s). After the first flight a direction is instead drawn, with probability
-// kGuidedFraction, from Dwivedi's distribution p(μ) = 1/((ν0 − μ) L) about the entry's outward
-// normal n (μ = cos θ to n; or about −n, toward the far side the entry's thickness tells of,
-// with a probability rising with depth), and its distance from the stretched extinction
+// the guided fraction (WalkSettings), from Dwivedi's distribution p(μ) = 1/((ν0 − μ) L) about the
+// entry's outward normal n (μ = cos θ to n; or about −n, toward the far side the entry's thickness
+// tells of, with a probability rising with depth), and its distance from the stretched extinction
 // σt_c (1 ∓ μ/ν0). q_c and Q_c are then the mixture over the classical and both guided
 // strategies, each weighted by its probability and its direction pdf over the isotropic one
 // (Cycles' random walk after Křivánek and d'Eon 2014 and Meng et al. 2016). That is the
@@ -24,14 +24,6 @@
 namespace blanch {
 
 namespace {
-
-// Probability that a scattering event samples a guided strategy (Cycles uses 0.5 for an
-// isotropic phase; 0.75 cut flights per walk by another quarter at no variance cost in the
-// slab tests; 0.9 cuts another 10 % on the default hand, 9.5 → 8.6, for +4 % standard error in
-// red and −3 % in green and blue: `blanch bench --mode subsurface --walks 1000`), and the
-// throughput below which Russian roulette starts.
-constexpr float kGuidedFraction = 0.9f;
-constexpr float kRouletteBelow = 0.05f;
 
 Rgb transmittance(Rgb sigma_t, float t) {
     return {std::exp(-sigma_t.x * t), std::exp(-sigma_t.y * t), std::exp(-sigma_t.z * t)};
@@ -114,6 +106,17 @@ void count(WalkStats* stats, uint64_t WalkStats::*field) {
 
 std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
                                       Rgb sigma_t, Pcg32& rng, int max_bounces, WalkStats* stats) {
+    WalkSettings settings;
+    settings.max_bounces = max_bounces;
+    return random_walk(scene, entry, sigma_s, sigma_t, rng, settings, stats);
+}
+
+std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
+                                      Rgb sigma_t, Pcg32& rng, const WalkSettings& settings,
+                                      WalkStats* stats) {
+    const float guided_fraction = settings.guided_fraction;
+    const float roulette_below = settings.roulette_below;
+    const int max_bounces = settings.max_bounces;
     const Vec3 entry_p = entry.p, dir_inside = entry.dir_inside;
     if (!(dot(dir_inside, entry.ng_outward) < 0)) {
         count(stats, &WalkStats::rejected);
@@ -206,7 +209,7 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             if (bounces > 0) {
                 Transmittances ts = transmittances(sigma_t, s, mu_over_nu0, w_backward > 0);
                 tr = ts.classical;
-                q = tr * (1 - kGuidedFraction) + ts.forward * w_forward + ts.backward * w_backward;
+                q = tr * (1 - guided_fraction) + ts.forward * w_forward + ts.backward * w_backward;
             } else {
                 tr = q = transmittance(sigma_t, s);
             }
@@ -243,7 +246,7 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
         if (bounces > 0) {
             Transmittances ts = transmittances(sigma_t, t, mu_over_nu0, w_backward > 0);
             tr = ts.classical;
-            q = sigma_t * (tr * (1 - kGuidedFraction) + ts.forward * (w_forward * stretch_f) +
+            q = sigma_t * (tr * (1 - guided_fraction) + ts.forward * (w_forward * stretch_f) +
                            ts.backward * (w_backward * stretch_b));
         } else {
             tr = transmittance(sigma_t, t);
@@ -255,12 +258,12 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             return std::nullopt;
         }
         throughput *= sigma_s * tr / p;
-        // Russian roulette on low throughput: survive with probability m / kRouletteBelow and
+        // Russian roulette on low throughput: survive with probability m / roulette_below and
         // carry the weight up by the same factor, so the estimate stays unbiased while walks
         // that have lost almost everything stop early instead of running into the cap.
         float m = max_component(throughput);
-        if (m < kRouletteBelow) {
-            float survive = m / kRouletteBelow;
+        if (m < roulette_below) {
+            float survive = m / roulette_below;
             if (!(survive > 0) || rng.next_float() >= survive) {
                 count(stats, &WalkStats::absorbed);
                 return std::nullopt;
@@ -302,7 +305,7 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             float depth = std::min(std::max(dot(x - entry_p, -n), 0.0f), opposite);
             backward = 1 / (1 + std::exp((opposite - 2 * depth) / diffusion_length));
         }
-        bool guided = rng.next_float() < kGuidedFraction;
+        bool guided = rng.next_float() < guided_fraction;
         bool to_back = guided && backward > 0 && rng.next_float() < backward;
         Vec2 u(rng.next_float(), rng.next_float());
         float mu;
@@ -316,8 +319,8 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             mu = std::min(1.0f, std::max(-1.0f, dot(w, n)));
         }
         // p_dwivedi(ω) / p_iso(ω) = (1/(2π (ν0 ∓ μ) L)) / (1/(4π)).
-        w_forward = kGuidedFraction * (1 - backward) * 2 / ((nu0 - mu) * log_term);
-        w_backward = kGuidedFraction * backward * 2 / ((nu0 + mu) * log_term);
+        w_forward = guided_fraction * (1 - backward) * 2 / ((nu0 - mu) * log_term);
+        w_backward = guided_fraction * backward * 2 / ((nu0 + mu) * log_term);
         mu_over_nu0 = mu / nu0;
         stretch_f = 1 - mu_over_nu0;
         stretch_b = 1 + mu_over_nu0;

@@ -53,6 +53,21 @@ struct WalkEntry {
     static constexpr uint32_t kNoPrim = ~0u;
 };
 
+/// The walk's tuning, from the job's "integrator" block (scenes/integrator_settings.h).
+struct WalkSettings {
+    // Scattering events before the walk gives up (counted; the lost walks bias the result low).
+    // 256 kept a pale red (inner albedo 0.95 at 1 mm, a blanched nail bed once the colour is
+    // calibrated) 2.9 % dark on a thick slab; 1024 is within 1 % (tests/renders/
+    // test_calibration.cpp).
+    int max_bounces = 1024;
+    // Probability that a scattering event samples a guided strategy. Cycles uses 0.5 for an
+    // isotropic phase; 0.75 cut flights per walk by another quarter at no variance cost in the
+    // slab tests; 0.9 cuts another 10 % on the default hand, 9.5 → 8.6, for +4 % standard error
+    // in red and −3 % in green and blue (`blanch bench --mode subsurface --walks 1000`).
+    float guided_fraction = 0.9f;
+    float roulette_below = 0.05f;  // throughput below which Russian roulette starts
+};
+
 /// Walks from entry.p along entry.dir_inside. sigma_s, sigma_t per metre per channel. A surface
 /// reached from inside is an exit if it is wound as the entry triangle is, seen from the
 /// medium (a mesh wound inside out walks the same); reaching one from outside means the walk
@@ -61,7 +76,11 @@ struct WalkEntry {
 /// randomness comes from rng (two draws per flight, four or five per scattering event, one
 /// more when Russian roulette applies).
 std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
-                                      Rgb sigma_t, Pcg32& rng, int max_bounces = 256,
+                                      Rgb sigma_t, Pcg32& rng, const WalkSettings& settings,
+                                      WalkStats* stats = nullptr);
+/// The same with default settings but for the bounce cap.
+std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
+                                      Rgb sigma_t, Pcg32& rng, int max_bounces = 1024,
                                       WalkStats* stats = nullptr);
 
 }  // namespace blanch

@@ -48,13 +48,21 @@ SkinSample SkinMaterial::evaluate(Vec2 uv) const {
     return s;
 }
 
+std::optional<SkinMode> parse_skin_mode(const std::string& text) {
+    if (text == "naive") return SkinMode::Naive;
+    if (text == "shader") return SkinMode::Shader;
+    if (text == "subsurface") return SkinMode::Subsurface;
+    return std::nullopt;
+}
+
 BxDF SkinMaterial::bxdf(const SurfaceHit& hit) const {
     Rgb a = albedo(hit.uv);
-    if (p_.mode == SkinMode::Subsurface) {
-        SubsurfaceCoefficients c = coefficients_from_albedo(a, p_.mfp_mm);
-        return SubsurfaceEntryBxDF{a, p_.roughness, p_.ior, c.sigma_s, c.sigma_t};
-    }
-    return CoatedDiffuseBxDF{a, p_.roughness, p_.ior};
+    // The naive mode is the paper's baseline: the base texture as a plain diffuse under the
+    // same coat, calibrated the same way so that only the hemoglobin model differs.
+    Rgb inner = inner_albedo(a);
+    if (p_.mode == SkinMode::Subsurface)
+        return SubsurfaceEntryBxDF{inner, p_.roughness, p_.ior, p_.mfp_mm};
+    return CoatedDiffuseBxDF{inner, p_.roughness, p_.ior};
 }
 
 MaterialAovs SkinMaterial::aovs(const SurfaceHit& hit) const {

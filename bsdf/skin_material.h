@@ -7,11 +7,19 @@
 //   shader      the Figure 10 albedo on the diffuse base under a rough dielectric coat;
 //   subsurface  the same albedo drives a random walk under the coat (bsdf/random_walk.h),
 //               with σs, σt from the albedo and the mean free path (bsdf/albedo_inversion.h).
+// Calibration: the Figure 10 albedo is what the capture's camera saw of the whole skin, coat
+// included, so by default ("calibration": "photo") the inner albedo under the coat (and the
+// walk's diffuse albedo) is chosen by bsdf/coat_calibration.h to make the coated surface
+// reflect exactly that colour under uniform light; "none" puts the albedo under the coat as it
+// is (the behaviour before calibration, for inner albedos painted by hand).
 // The per-finger coefficients y are evaluated from the forces once per frame, not per hit.
 #pragma once
 #include <array>
 #include <memory>
+#include <optional>
+#include <string>
 
+#include "bsdf/coat_calibration.h"
 #include "bsdf/coated_diffuse.h"
 #include "bsdf/material.h"
 #include "bsdf/subsurface_lobes.h"
@@ -20,6 +28,15 @@
 namespace blanch {
 
 enum class SkinMode { Naive, Shader, Subsurface };
+/// "naive", "shader" or "subsurface"; nullopt for anything else.
+std::optional<SkinMode> parse_skin_mode(const std::string& text);
+constexpr const char* kSkinModeNames = "naive, shader or subsurface";
+
+/// How the model's apparent colour becomes the albedo under the coat.
+enum class SkinCalibration {
+    Photo,  // inner albedo inverted so the coated skin reflects the photographed colour
+    None,   // the colour itself under the coat
+};
 
 /// Textures and pigment shared by every frame of a job.
 struct SkinTextures {
@@ -37,6 +54,7 @@ struct SkinParams {
     float roughness = 0.45f;
     float ior = 1.4f;
     Rgb mfp_mm{1.0f, 0.35f, 0.2f};
+    SkinCalibration calibration = SkinCalibration::Photo;
 };
 
 /// The model evaluated at one point of the skin.
@@ -51,7 +69,10 @@ class SkinMaterial final : public Material {
   public:
     SkinMaterial(std::shared_ptr<const SkinTextures> tex, const FingerCoefficients& y,
                  const SkinParams& p)
-        : tex_(std::move(tex)), y_(y), p_(p) {}
+        : tex_(std::move(tex)),
+          y_(y),
+          p_(p),
+          calibration_(CoatCalibration::create(p.roughness, p.ior)) {}
 
     SkinSample evaluate(Vec2 uv) const;
     /// The albedo the mode shades with: base for naive, the Figure 10 albedo otherwise.
@@ -61,6 +82,11 @@ class SkinMaterial final : public Material {
     }
 
     BxDF bxdf(const SurfaceHit& hit) const override;
+    /// The albedo under the coat (and of the walk's medium) for an apparent colour.
+    Rgb inner_albedo(Rgb apparent) const {
+        return p_.calibration == SkinCalibration::Photo ? calibration_.inner_albedo(apparent)
+                                                        : apparent;
+    }
     MaterialAovs aovs(const SurfaceHit& hit) const override;
     bool has_subsurface() const override { return p_.mode == SkinMode::Subsurface; }
     BxDF subsurface_exit(const SurfaceHit& hit, const SubsurfaceEntryBxDF& entry) const override;
@@ -69,6 +95,7 @@ class SkinMaterial final : public Material {
     std::shared_ptr<const SkinTextures> tex_;
     FingerCoefficients y_;
     SkinParams p_;
+    CoatCalibration calibration_;
 };
 
 }  // namespace blanch

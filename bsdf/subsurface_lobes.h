@@ -12,7 +12,13 @@
 // Together, on a thick flat slab whose walk returns the diffuse albedo ρ, they reproduce the
 // coated-diffuse lobe T(θo) T(θi) ρ / (π η² (1 − ρ F_dr,int)) of the shader mode exactly in
 // expectation, so what differs between the shader and subsurface images is light transport
-// under the skin (bleeding, translucency), not a different surface model.
+// under the skin (bleeding, translucency), not a different surface model. (Tested in
+// tests/renders/test_calibration.cpp: shader and subsurface renders of a thick slab in a white
+// furnace agree within 1 %.)
+//
+// The entry says which medium the light enters (its diffuse albedo and mean free paths); the
+// integrator turns that into σs, σt with its albedo inversion (renders/integrator_params.h)
+// and runs the walk: the walk traces rays, so it is transport, not part of the BxDF.
 #pragma once
 #include <optional>
 
@@ -25,10 +31,10 @@
 namespace blanch {
 
 struct SubsurfaceEntryBxDF {
-    Rgb albedo{0.8f};  // the skin's diffuse albedo here (albedo AOV, and the exit lobe's ρ)
+    Rgb albedo{0.8f};  // the medium's diffuse (multiple-scattering) albedo, the exit lobe's ρ
     float roughness = 0.45f;
     float eta = 1.4f;
-    Rgb sigma_s{0.0f}, sigma_t{1.0f};  // the medium light enters here, per metre
+    Rgb mfp_mm{1.0f};  // the medium's mean free path per channel, millimetres
 
     /// Only the coat reflects at the entry point; light below the surface is not reflected.
     Rgb eval(Vec3 wo, Vec3 wi) const {
@@ -43,13 +49,15 @@ struct SubsurfaceEntryBxDF {
             if (!(wi.z > 0)) return std::nullopt;
             float pdf = p_coat * coat_pdf(wo, wi);
             if (!(pdf > 0)) return std::nullopt;
-            return BSDFSample{wi, Rgb(coat(wo, wi) / pdf), pdf};
+            return BSDFSample{wi, Rgb(coat(wo, wi) / pdf), pdf,
+                              BxDFFlags::Reflection | BxDFFlags::Glossy};
         }
         Vec3 wi = sample_cosine_hemisphere(u2);
         float pdf = (1 - p_coat) * cosine_hemisphere_pdf(wi.z);
         if (!(pdf > 0)) return std::nullopt;
         // Transmitted energy 1 − F(cos θo) divided by the probability of choosing it.
-        return BSDFSample{Vec3(wi.x, wi.y, -wi.z), Rgb(1.0f), pdf};
+        return BSDFSample{Vec3(wi.x, wi.y, -wi.z), Rgb(1.0f), pdf,
+                          BxDFFlags::Transmission | BxDFFlags::Diffuse};
     }
     float pdf(Vec3 wo, Vec3 wi) const {
         if (!(wo.z > 0)) return 0.0f;
@@ -77,7 +85,8 @@ struct SubsurfaceExitBxDF {
         Vec3 wi = sample_cosine_hemisphere(u2);
         float pdf = cosine_hemisphere_pdf(wi.z);
         if (!(pdf > 0)) return std::nullopt;
-        return BSDFSample{wi, scale() * (1 - fresnel_dielectric(wi.z, eta)), pdf};
+        return BSDFSample{wi, scale() * (1 - fresnel_dielectric(wi.z, eta)), pdf,
+                          BxDFFlags::Reflection | BxDFFlags::Diffuse};
     }
     float pdf(Vec3, Vec3 wi) const { return wi.z > 0 ? cosine_hemisphere_pdf(wi.z) : 0.0f; }
     Rgb albedo_estimate() const { return albedo; }

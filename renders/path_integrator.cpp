@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "bsdf/albedo_inversion.h"
 #include "bsdf/random_walk.h"
 #include "core/frame.h"
 #include "core/hash.h"
@@ -53,21 +54,6 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             has_hit = scene_.geometry->intersect(ray, &hit);
         }
         ++out.rays;
-        // Finite lights are not in the BVH: test them analytically, nearest first.
-        float t_light = has_hit ? hit.t : std::numeric_limits<float>::infinity();
-        int light_index = -1;
-        Rgb light_L;
-        for (size_t i = 0; i < n_lights; ++i) {
-            float t;
-            Rgb Le;
-            Ray r = ray;
-            r.tmax = t_light;
-            if (scene_.lights[i]->intersect(r, &t, &Le) && t < t_light) {
-                t_light = t;
-                light_index = int(i);
-                light_L = Le;
-            }
-        }
         auto emission_weight = [&](size_t li, Vec3 dir) {
             if (depth == 0) return 1.0f;
             if (!use_bsdf_hits) return 0.0f;
@@ -75,16 +61,26 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             float light_pdf = scene_.light_pick.pmf_of(li) * scene_.lights[li]->pdf(prev_p, dir);
             return power_heuristic(prev_bsdf_pdf, light_pdf);
         };
-        if (light_index >= 0) {
-            out.L += beta * light_L * emission_weight(size_t(light_index), ray.d);
-            if (depth == 0) out.depth = t_light;
-            break;  // emitters absorb: they are not part of the reflecting scene
+        // Finite lights are transparent: the ray collects each one it crosses before the
+        // surface (shadow rays ignore them too, so NEE and BSDF sampling agree on occluders).
+        const float t_surface = has_hit ? hit.t : std::numeric_limits<float>::infinity();
+        float t_nearest_light = std::numeric_limits<float>::infinity();
+        for (size_t i = 0; i < n_lights; ++i) {
+            float t;
+            Rgb Le;
+            Ray r = ray;
+            r.tmax = t_surface;
+            if (scene_.lights[i]->intersect(r, &t, &Le) && t < t_surface) {
+                out.L += beta * Le * emission_weight(i, ray.d);
+                t_nearest_light = std::min(t_nearest_light, t);
+            }
         }
         if (!has_hit) {
             if (scene_.environment_index >= 0) {
                 size_t ei = size_t(scene_.environment_index);
                 out.L += beta * scene_.lights[ei]->environment(ray.d) * emission_weight(ei, ray.d);
             }
+            if (depth == 0 && std::isfinite(t_nearest_light)) out.depth = t_nearest_light;
             break;
         }
 
@@ -118,14 +114,23 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
         auto bs = sample(bxdf, wo, u_lobe, u_dir);
         if (!bs || bs->pdf <= 0 || is_black(bs->weight)) break;
         Vec3 wi_world = frame.to_world(bs->wi);
-        if (dot(wi_world, hit.ng) <= 0) {
-            // Below the surface: light enters the medium if the material has one; otherwise
-            // the reflection would leak through the mesh.
+        // The lobe decides where the light goes; the geometric normal must agree (Mitsuba's
+        // dot(ng, wi) · cos θi > 0 rule). Where the shading normal tilts away from the geometric
+        // one a sample can land on the wrong side: a reflection below the surface would leak
+        // through the mesh, a transmission above it would escape as a reflection it is not
+        // weighted for. Both are rejected, as NEE rejects a light below the geometric surface.
+        float side = dot(wi_world, hit.ng);
+        if (bs->is_transmission()) {
+            if (!(side < 0)) break;
+            // A transmission enters the medium the entry lobe names; no other BxDF transmits.
             const auto* entry = std::get_if<SubsurfaceEntryBxDF>(&bxdf);
             if (!entry) break;
             Pcg32 rng(sampler.get_seed());
             WalkEntry we{hit.p, hit.ng, wi_world, hit.prim};
-            auto exit = random_walk(*scene_.geometry, we, entry->sigma_s, entry->sigma_t, rng);
+            SubsurfaceCoefficients medium =
+                coefficients_from_albedo(entry->albedo, entry->mfp_mm, settings_.albedo_inversion);
+            auto exit = random_walk(*scene_.geometry, we, medium.sigma_s, medium.sigma_t, rng,
+                                    settings_.walk);
             if (!exit) break;
             out.rays += uint32_t(exit->bounces) + 1;
             beta *= bs->weight * exit->weight;
@@ -150,16 +155,18 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             bs = sample(xb, xwo, x_lobe, x_dir);
             if (!bs || bs->pdf <= 0 || is_black(bs->weight)) break;
             wi_world = xf.to_world(bs->wi);
-            if (dot(wi_world, xh.ng) <= 0) break;
+            if (bs->is_transmission() || !(dot(wi_world, xh.ng) > 0)) break;
             hit = xh;
+        } else if (!(side > 0)) {
+            break;
         }
         beta *= bs->weight;
         prev_bsdf_pdf = bs->pdf;
         prev_p = hit.p;
         ray = Ray{offset_ray_origin(hit.p, hit.ng, wi_world), wi_world};
 
-        if (depth >= 3) {
-            float q = std::max(0.05f, 1.0f - max_component(beta));
+        if (depth >= settings_.rr_start_depth) {
+            float q = std::max(settings_.rr_min_probability, 1.0f - max_component(beta));
             if (u_rr < q) break;
             beta = beta / (1.0f - q);
         }

@@ -1,6 +1,11 @@
 // Unidirectional path tracing with next event estimation on every light and multiple
 // importance sampling (power heuristic) against BSDF sampling (Veach 1997; pbrt-v4's
-// PathIntegrator), Russian roulette after 3 bounces, and a hard maximum depth.
+// PathIntegrator), Russian roulette, and a hard maximum depth (tuning: IntegratorSettings).
+// Lights are not in the BVH and are transparent to every ray: a BSDF-sampled ray collects the
+// emission of each light it crosses before the surface it hits, and a shadow ray tests only the
+// surfaces. Both strategies therefore see the same occluders, as MIS needs (Cycles does the
+// same: light objects cast no shadows). BSDF samples are routed by their lobe's flags: a
+// transmission starts a random walk in the medium the entry lobe names.
 // Strategies other than MIS exist for testing: NEE-only and BSDF-only must agree with MIS
 // in expectation.
 #pragma once
@@ -9,6 +14,7 @@
 #include "core/frame.h"
 #include "core/ray.h"
 #include "core/sampler.h"
+#include "scenes/integrator_settings.h"
 #include "scenes/scene.h"
 
 namespace blanch {
@@ -27,8 +33,9 @@ struct PathSample {
 
 class PathIntegrator {
   public:
-    PathIntegrator(const Scene& scene, int max_depth, LightStrategy strategy = LightStrategy::Mis)
-        : scene_(scene), max_depth_(max_depth), strategy_(strategy) {}
+    PathIntegrator(const Scene& scene, int max_depth, LightStrategy strategy = LightStrategy::Mis,
+                   const IntegratorSettings& settings = {})
+        : scene_(scene), max_depth_(max_depth), strategy_(strategy), settings_(settings) {}
     PathSample li(Ray ray, Sampler& sampler) const { return li(ray, sampler, nullptr, false); }
     /// The same with the camera ray already traced (in a packet) when `first_known`:
     /// `first` is its closest hit, or null if it hit nothing.
@@ -41,6 +48,7 @@ class PathIntegrator {
     const Scene& scene_;
     int max_depth_;
     LightStrategy strategy_;
+    IntegratorSettings settings_;
 };
 
 }  // namespace blanch

@@ -70,7 +70,7 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
 
     int tiles_x = (rs.width + kTile - 1) / kTile, tiles_y = (rs.height + kTile - 1) / kTile;
     int n_tiles = tiles_x * tiles_y;
-    PathIntegrator integrator(scene, rs.max_depth, opt.strategy);
+    PathIntegrator integrator(scene, rs.max_depth, opt.strategy, rs.integrator);
     GaussianFilter filter;
     Progress progress(opt.label, uint64_t(n_tiles), "samples", opt.quiet);
     std::atomic<uint64_t> rays{0}, invalid{0};

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "bsdf/albedo_inversion.h"
 #include "bsdf/random_walk.h"
 #include "core/cpu_time.h"
 #include "core/frame.h"
@@ -52,8 +53,10 @@ bool find_entry(const Scene& scene, uint64_t i, Entry* e) {
     e->at =
         WalkEntry{hit.p, hit.ng,
                   Frame::from_normal(hit.ng).to_world(Vec3(local.x, local.y, -local.z)), hit.prim};
-    e->sigma_s = entry->sigma_s;
-    e->sigma_t = entry->sigma_t;
+    // Default integrator settings: the benchmark measures the walk the default job runs.
+    SubsurfaceCoefficients medium = coefficients_from_albedo(entry->albedo, entry->mfp_mm);
+    e->sigma_s = medium.sigma_s;
+    e->sigma_t = medium.sigma_t;
     return true;
 }
 
@@ -94,7 +97,7 @@ WalkRates measure_walks(const Scene& scene, uint64_t count, int threads) {
                               const Entry& e = entries[i];
                               Pcg32 rng(hash_ints(i, 0x3b1du));
                               auto r = random_walk(*scene.geometry, e.at, e.sigma_s, e.sigma_t, rng,
-                                                   256, &stats);
+                                                   WalkSettings{}, &stats);
                               if (!r) continue;
                               sum += r->weight;
                               sum2 += r->weight * r->weight;

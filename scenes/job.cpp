@@ -78,6 +78,8 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         job.render.max_depth = r.get_int("max_depth", 8, 1, 1024);
         r.check_unused();
     }
+    if (top.has("integrator"))
+        job.render.integrator = parse_integrator_settings(top.child("integrator"));
     if (top.has("forces")) {
         Params f = top.child("forces");
         for (const std::string& name : f.keys()) {

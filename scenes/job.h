@@ -10,6 +10,7 @@
 #include "core/camera.h"
 #include "core/light.h"
 #include "scenes/fingers.h"
+#include "scenes/integrator_settings.h"
 #include "scenes/params.h"
 #include "scenes/skin_resources.h"
 
@@ -20,6 +21,7 @@ struct RenderSettings {
     int spp = 64;
     uint32_t seed = 0;
     int max_depth = 8;
+    IntegratorSettings integrator;  // the job's "integrator" block
 };
 
 struct Job {

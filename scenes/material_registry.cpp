@@ -41,30 +41,30 @@ std::unique_ptr<Material> create_coated(const Params& p, const MaterialContext& 
     return std::make_unique<CoatedMaterial>(c, roughness, ior);
 }
 
-SkinMode parse_skin_mode(const Params& p, const std::string& key, const std::string& text) {
-    if (text == "naive") return SkinMode::Naive;
-    if (text == "shader") return SkinMode::Shader;
-    if (text == "subsurface") return SkinMode::Subsurface;
-    throw p.error(key, "unknown skin mode '" + text + "' (expected naive, shader or subsurface)");
-}
-
 std::unique_ptr<Material> create_skin(const Params& p, const MaterialContext& ctx) {
     std::string model_dir = p.get_path("model", "");
     if (model_dir.empty())
         throw p.error("model", "missing: the fitted model folder (blanch fit -o MODEL)");
     SkinParams sp;
-    sp.mode = parse_skin_mode(p, "mode", p.get_string("mode", "shader"));
+    std::string mode = p.get_string("mode", "shader");
+    auto parsed = parse_skin_mode(mode);
+    if (!parsed)
+        throw p.error("mode", "unknown skin mode '" + mode + "' (expected " + kSkinModeNames + ")");
+    sp.mode = *parsed;
     if (!ctx.mode_override.empty()) {
-        if (ctx.mode_override == "naive")
-            sp.mode = SkinMode::Naive;
-        else if (ctx.mode_override == "shader")
-            sp.mode = SkinMode::Shader;
-        else if (ctx.mode_override == "subsurface")
-            sp.mode = SkinMode::Subsurface;
-        else
-            throw UsageError("--mode: expected naive, shader or subsurface, got '" +
+        auto forced = parse_skin_mode(ctx.mode_override);
+        if (!forced)
+            throw UsageError(std::string("--mode: expected ") + kSkinModeNames + ", got '" +
                              ctx.mode_override + "'");
+        sp.mode = *forced;
     }
+    std::string calibration = p.get_string("calibration", "photo");
+    if (calibration == "photo")
+        sp.calibration = SkinCalibration::Photo;
+    else if (calibration == "none")
+        sp.calibration = SkinCalibration::None;
+    else
+        throw p.error("calibration", "expected \"photo\" or \"none\", got \"" + calibration + "\"");
     sp.roughness = p.get_float("roughness", sp.roughness, 0.0f, 1.0f);
     sp.ior = p.get_float("ior", sp.ior, 1.0f, 3.0f);
     sp.mfp_mm = p.get_vec3("mfp_mm", sp.mfp_mm);

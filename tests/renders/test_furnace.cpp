@@ -56,8 +56,10 @@ TEST(Furnace, GreyConvexSphereReflectsAlbedoTimesEnvironment) {
 }
 
 // Inside a closed grey sphere of radius R lit by a small spherical lamp of radius r at the
-// centre, the wall radiance is uniform: L_w = rho L_s k / (1 - rho (1 - k)), k = (r/R)^2
-// (direct light pi L_s k per unit irradiance, the rest of the view is wall).
+// centre, the wall radiance is uniform. Lights are transparent (docs/rendering.md), so the wall
+// sees the lamp's emission over the solid angle it subtends AND the wall behind it:
+// E = pi (L_s k + L_w), k = (r/R)^2, hence L_w = rho L_s k / (1 - rho). (An absorbing lamp would
+// give rho L_s k / (1 - rho (1 - k)), 4 % less here: the test tells the two rules apart.)
 TEST(Furnace, InteriorOfGreySphereLitByCentralLampMatchesAnalyticInterreflection) {
     float R = 1, r = 0.2f, rho = 0.5f;
     Rgb Ls(10.0f);
@@ -70,7 +72,7 @@ TEST(Furnace, InteriorOfGreySphereLitByCentralLampMatchesAnalyticInterreflection
                          {std::make_shared<SphereLight>(Vec3(0), r, Ls)}, cam, 24, 24);
     RenderResult res = render_image(s, settings(24, 512, 256), quiet());
     float k = (r / R) * (r / R);
-    double expected = rho * Ls.x * k / (1 - rho * (1 - k));
+    double expected = rho * Ls.x * k / (1 - rho);
     EXPECT_NEAR(mean_covered(res.film, 1), expected, 0.01 * expected);
 }
 

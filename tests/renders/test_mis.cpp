@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "analytic_scenes.h"
+#include "bsdf/coated_material.h"
 #include "core/rect_light.h"
 #include "core/sphere_light.h"
 #include "renders/render_image.h"
@@ -47,4 +48,130 @@ TEST(Mis, NeeOnlyBsdfOnlyAndMisAgree) {
         EXPECT_NEAR(means[1][c], means[0][c], 0.02 * means[0][c]) << "NEE only, channel " << c;
         EXPECT_NEAR(means[2][c], means[0][c], 0.03 * means[0][c]) << "BSDF only, channel " << c;
     }
+}
+
+// Per pixel, on a scene built to expose estimator bugs: interreflection (a floor and a wall
+// meeting in a concave corner), a glossy coated BSDF, an environment map with a bright lobe,
+// and one rect light hanging under another so that it hides part of it from the floor. NEE
+// only, BSDF only and MIS are three estimators of the same integral, so every pixel must agree
+// within its own standard error (estimated from independent seeds). Caught (docs/testing.md):
+// lights that stop BSDF rays but not shadow rays (NEE then sees the upper light through the
+// lower one, BSDF sampling does not), and an MIS weight that leaves out the light-pick pmf.
+namespace {
+
+TriangleMesh corner() {
+    TriangleMesh m;
+    auto quad = [&](Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 n) {
+        uint32_t i = uint32_t(m.positions.size());
+        for (Vec3 p : {a, b, c, d}) {
+            m.positions.push_back(p);
+            m.normals.push_back(n);
+        }
+        m.indices.insert(m.indices.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
+    };
+    quad({-1.5f, 0, -1}, {-1.5f, 0, 1.5f}, {1.5f, 0, 1.5f}, {1.5f, 0, -1}, {0, 1, 0});  // floor
+    quad({-1.5f, 0, -1}, {1.5f, 0, -1}, {1.5f, 2, -1}, {-1.5f, 2, -1}, {0, 0, 1});      // wall
+    m.material_ids.assign(m.indices.size() / 3, 0);
+    return m;
+}
+
+std::shared_ptr<Image> sky_map() {
+    auto img = std::make_shared<Image>(32, 16, 3);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x) {
+            float up = 1 - float(y) / 16;
+            Rgb c(0.2f + 0.3f * up, 0.25f + 0.3f * up, 0.4f + 0.4f * up);
+            if (std::abs(x - 20) <= 1 && std::abs(y - 4) <= 1) c = Rgb(30, 24, 16);  // a sun
+            img->set_rgb(x, y, c);
+        }
+    return img;
+}
+
+struct PixelStats {
+    std::vector<double> mean, var_of_mean;  // per pixel per channel
+};
+
+PixelStats render_stats(LightStrategy strategy, int seeds, int spp, uint32_t seed0) {
+    CameraParams cam;
+    cam.from = Vec3(0.3f, 1.1f, 3.2f);
+    cam.at = Vec3(0, 0.45f, -0.6f);
+    cam.fov_deg = 45;
+    std::vector<std::shared_ptr<const Light>> lights = {
+        // The lower light faces down and hides part of the upper one from the floor.
+        std::make_shared<RectLight>(Vec3(0.1f, 1.3f, 0.1f), Vec3(0, -1, 0), Vec2(0.5f, 0.5f),
+                                    Rgb(6, 5, 4)),
+        std::make_shared<RectLight>(Vec3(0.2f, 1.9f, 0.2f), Vec3(0, -1, 0), Vec2(1.2f, 1.0f),
+                                    Rgb(3, 4, 6)),
+        std::make_shared<EnvironmentLight>(sky_map(), Rgb(1.0f))};
+    constexpr int kRes = 20;
+    PixelStats st;
+    size_t n = size_t(kRes) * kRes * 3;
+    st.mean.assign(n, 0.0);
+    st.var_of_mean.assign(n, 0.0);
+    std::vector<double> sum2(n, 0.0);
+    for (int k = 0; k < seeds; ++k) {
+        Scene s = make_scene(corner(), Rgb(0.5f), lights, cam, kRes, kRes);
+        SurfaceColour colour;
+        colour.factor = Rgb(0.7f, 0.55f, 0.4f);
+        s.materials[0] = std::make_unique<CoatedMaterial>(colour, 0.3f, 1.5f);
+        RenderSettings rs;
+        rs.width = rs.height = kRes;
+        rs.spp = spp;
+        rs.max_depth = 5;
+        rs.seed = seed0 + uint32_t(k);
+        RenderOptions o;
+        o.quiet = true;
+        o.strategy = strategy;
+        RenderResult r = render_image(s, rs, o);
+        EXPECT_EQ(r.stats.invalid_samples, 0u);
+        for (size_t p = 0; p < size_t(kRes) * kRes; ++p)
+            for (int c = 0; c < 3; ++c) {
+                double v = r.film.pixels[p * r.film.channels + c];
+                st.mean[p * 3 + c] += v;
+                sum2[p * 3 + c] += v * v;
+            }
+    }
+    for (size_t i = 0; i < n; ++i) {
+        st.mean[i] /= seeds;
+        double var = (sum2[i] / seeds - st.mean[i] * st.mean[i]) * seeds / (seeds - 1);
+        st.var_of_mean[i] = std::max(var, 0.0) / seeds;
+    }
+    return st;
+}
+
+// Mean z² and the share of |z| > 4 between two estimates, pixel by pixel.
+std::pair<double, double> z_stats(const PixelStats& a, const PixelStats& b) {
+    double z2 = 0;
+    int outliers = 0, n = 0;
+    for (size_t i = 0; i < a.mean.size(); ++i) {
+        double se2 = a.var_of_mean[i] + b.var_of_mean[i];
+        if (!(se2 > 0)) continue;
+        double z = (a.mean[i] - b.mean[i]) / std::sqrt(se2);
+        z2 += z * z;
+        outliers += std::abs(z) > 4;
+        ++n;
+    }
+    return {z2 / n, double(outliers) / n};
+}
+
+}  // namespace
+
+TEST(Mis, StrategiesAgreePerPixelWithOccludingLightsAndAnEnvironmentMap) {
+    // 16 independent seeds per strategy give each pixel's standard error; seeds differ between
+    // strategies so no two estimates share samples.
+    PixelStats mis = render_stats(LightStrategy::Mis, 16, 16, 100);
+    PixelStats nee = render_stats(LightStrategy::NeeOnly, 16, 16, 200);
+    PixelStats bsdf = render_stats(LightStrategy::BsdfOnly, 16, 32, 300);
+    // With 15 degrees of freedom per variance, z follows a t-like law: E[z²] ≈ 1.15, and
+    // |z| > 4 happens for well under 1 % of pixels. A bias of a few standard errors in a
+    // region of the image pushes mean z² far above 2.
+    for (auto [name, other] :
+         {std::pair<const char*, const PixelStats*>{"NEE only", &nee}, {"BSDF only", &bsdf}}) {
+        auto [z2, out] = z_stats(mis, *other);
+        EXPECT_LT(z2, 1.6) << name << " vs MIS";
+        EXPECT_LT(out, 0.01) << name << " vs MIS";
+    }
+    auto [z2, out] = z_stats(nee, bsdf);
+    EXPECT_LT(z2, 1.6) << "NEE only vs BSDF only";
+    EXPECT_LT(out, 0.01) << "NEE only vs BSDF only";
 }

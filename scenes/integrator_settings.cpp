@@ -1,0 +1,26 @@
+// Parsing of the job's "integrator" block (scenes/integrator_settings.h).
+#include "scenes/integrator_settings.h"
+
+namespace blanch {
+
+IntegratorSettings parse_integrator_settings(const Params& p) {
+    IntegratorSettings s;
+    s.rr_start_depth = p.get_int("rr_start_depth", s.rr_start_depth, 0, 1024);
+    // A floor of 0 would let a path with throughput 1 live forever; 1 ends every path at once.
+    s.rr_min_probability = p.get_float("rr_min_probability", s.rr_min_probability, 1e-4f, 1.0f);
+    s.walk.max_bounces = p.get_int("walk_max_bounces", s.walk.max_bounces, 1, 1 << 20);
+    s.walk.guided_fraction = p.get_float("walk_guided_fraction", s.walk.guided_fraction, 0, 1);
+    s.walk.roulette_below = p.get_float("walk_roulette_below", s.walk.roulette_below, 0, 1);
+    std::string inversion = p.get_string("albedo_inversion", "deon");
+    if (inversion == "deon")
+        s.albedo_inversion = AlbedoInversion::DEon;
+    else if (inversion == "chiang")
+        s.albedo_inversion = AlbedoInversion::Chiang2016;
+    else
+        throw p.error("albedo_inversion",
+                      "expected \"deon\" or \"chiang\", got \"" + inversion + "\"");
+    p.check_unused();
+    return s;
+}
+
+}  // namespace blanch

@@ -1,0 +1,23 @@
+// The path integrator's tuning, parsed from the job's "integrator" block (docs/job-format.md),
+// in the manner of pbrt-v4's PathIntegrator::Create(ParameterDictionary): every decision that
+// used to be a constant in the hot loop has one home here, a default, and a range check; an
+// unknown key is an error with the file and line.
+#pragma once
+#include "bsdf/albedo_inversion.h"
+#include "bsdf/random_walk.h"
+#include "scenes/params.h"
+
+namespace blanch {
+
+struct IntegratorSettings {
+    int rr_start_depth = 3;            // bounces before Russian roulette may end a path
+    float rr_min_probability = 0.05f;  // roulette ends a path with at least this probability
+    WalkSettings walk;                 // the random walk's bounce cap, guiding and roulette
+    AlbedoInversion albedo_inversion = AlbedoInversion::DEon;  // diffuse albedo -> σs, σt
+};
+
+/// Parses {"rr_start_depth", "rr_min_probability", "walk_max_bounces",
+/// "walk_guided_fraction", "walk_roulette_below", "albedo_inversion": "deon" | "chiang"}.
+IntegratorSettings parse_integrator_settings(const Params& p);
+
+}  // namespace blanch

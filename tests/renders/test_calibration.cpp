@@ -1,0 +1,186 @@
+// Calibrated skin in a white furnace (docs/rendering.md, "Calibrated skin"): a thick flat slab
+// of skin under a uniform environment of radiance 1 must look the colour it was given, in the
+// shader mode and in the subsurface mode alike, and the two modes must agree within 1 %.
+// Catches: the photographed colour used as the inner albedo (the renders come out 10-25 %
+// dark: the "calibration": "none" case below), a subsurface entry or exit lobe whose energy
+// differs from the coated diffuse's, and a walk albedo inversion that is off.
+#include <gtest/gtest.h>
+
+#include "analytic_scenes.h"
+#include "bsdf/skin_material.h"
+#include "renders/render_image.h"
+#include "scenes/job.h"
+#include "scenes/scene.h"
+
+using namespace blanch;
+using namespace blanch::testing;
+
+namespace {
+
+// A closed box, outward winding, with outward vertex normals per face.
+TriangleMesh box(Vec3 lo, Vec3 hi) {
+    TriangleMesh m;
+    auto quad = [&](Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 n) {
+        uint32_t i = uint32_t(m.positions.size());
+        for (Vec3 p : {a, b, c, d}) {
+            m.positions.push_back(p);
+            m.normals.push_back(n);
+        }
+        m.indices.insert(m.indices.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
+    };
+    Vec3 l = lo, h = hi;
+    quad({l.x, h.y, l.z}, {l.x, h.y, h.z}, {h.x, h.y, h.z}, {h.x, h.y, l.z}, {0, 1, 0});
+    quad({l.x, l.y, l.z}, {h.x, l.y, l.z}, {h.x, l.y, h.z}, {l.x, l.y, h.z}, {0, -1, 0});
+    quad({l.x, l.y, h.z}, {h.x, l.y, h.z}, {h.x, h.y, h.z}, {l.x, h.y, h.z}, {0, 0, 1});
+    quad({l.x, l.y, l.z}, {l.x, h.y, l.z}, {h.x, h.y, l.z}, {h.x, l.y, l.z}, {0, 0, -1});
+    quad({h.x, l.y, l.z}, {h.x, h.y, l.z}, {h.x, h.y, h.z}, {h.x, l.y, h.z}, {1, 0, 0});
+    quad({l.x, l.y, l.z}, {l.x, l.y, h.z}, {l.x, h.y, h.z}, {l.x, h.y, l.z}, {-1, 0, 0});
+    m.material_ids.assign(m.indices.size() / 3, 0);
+    return m;
+}
+
+struct SlabRender {
+    Rgb mean;
+    uint64_t invalid = 0;
+};
+
+// A 40 cm x 40 cm x 20 cm slab seen from 35° off its normal, every pixel on its top face, in a
+// white furnace. In a furnace light leaving through the bottom or the sides counts too, so the
+// slab must be thick against the diffusion length: for a pale red (inner albedo 0.95, mean
+// free path 1 mm) that is ~25 mm, and a 4 cm slab transmits enough to read 1.7 % bright.
+SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, int spp) {
+    auto tex = std::make_shared<SkinTextures>();
+    auto img = std::make_shared<Image>(1, 1, 3);
+    img->set_rgb(0, 0, colour);
+    tex->base = Texture(img);
+    SkinParams p;
+    p.mode = mode;
+    p.calibration = calibration;
+    CameraParams cam;
+    cam.at = Vec3(0, 0, 0);
+    cam.from = Vec3(0, std::cos(0.61f), std::sin(0.61f)) * 0.5f;
+    cam.up = Vec3(0, 1, 0);
+    cam.fov_deg = 10;
+    Scene s = make_scene(box({-0.2f, -0.2f, -0.2f}, {0.2f, 0.0f, 0.2f}), Rgb(0.5f),
+                         {std::make_shared<EnvironmentLight>(Rgb(1.0f))}, cam, 16, 16);
+    s.materials[0] = std::make_unique<SkinMaterial>(tex, FingerCoefficients{}, p);
+    RenderSettings rs;
+    rs.width = rs.height = 16;
+    rs.spp = spp;
+    rs.max_depth = 8;
+    RenderOptions o;
+    o.quiet = true;
+    RenderResult r = render_image(s, rs, o);
+    SlabRender out;
+    for (int c = 0; c < 3; ++c) out.mean[c] = float(mean_covered(r.film, c));
+    out.invalid = r.stats.invalid_samples;
+    return out;
+}
+
+const Rgb kSkin(0.62f, 0.42f, 0.36f);  // a fingertip's apparent colour
+const Rgb kPale(0.85f, 0.75f, 0.70f);  // a blanched nail bed
+
+}  // namespace
+
+TEST(Calibration, ShaderModeSlabReflectsTheApparentColourInAFurnace) {
+    for (Rgb colour : {kSkin, kPale}) {
+        SlabRender r = render_slab(colour, SkinMode::Shader, SkinCalibration::Photo, 64);
+        EXPECT_EQ(r.invalid, 0u);
+        // View-dependent Fresnel moves the directional albedo a little off the bihemispherical
+        // one the calibration matches: the acceptance window, 0.95-1.03.
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_GT(r.mean[c] / colour[c], 0.97f) << "channel " << c;
+            EXPECT_LT(r.mean[c] / colour[c], 1.03f) << "channel " << c;
+        }
+    }
+}
+
+TEST(Calibration, UncalibratedSkinIsDarkerThanItsColour) {
+    // "calibration": "none" keeps the old behaviour: the apparent colour under the coat, which
+    // renders clearly dark. (This is what the calibrated test above would see if the inversion
+    // were skipped.)
+    SlabRender r = render_slab(kSkin, SkinMode::Shader, SkinCalibration::None, 32);
+    for (int c = 0; c < 3; ++c) EXPECT_LT(r.mean[c] / kSkin[c], 0.93f) << "channel " << c;
+}
+
+TEST(Calibration, SubsurfaceAndShaderModesAgreeOnAThickSlab) {
+    for (Rgb colour : {kSkin, kPale}) {
+        SlabRender shader = render_slab(colour, SkinMode::Shader, SkinCalibration::Photo, 64);
+        SlabRender sss = render_slab(colour, SkinMode::Subsurface, SkinCalibration::Photo, 256);
+        EXPECT_EQ(sss.invalid, 0u);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(sss.mean[c] / shader.mean[c], 1.0f, 0.01f)
+                << "channel " << c << " colour " << colour[c];
+    }
+}
+
+// The acceptance measure on the default skin job: no lights, a uniform environment of
+// radiance 1, and the median over interior back-of-hand pixels (covered, all eight neighbours
+// covered, facing the camera) of beauty / the `shader` AOV (the model's apparent colour) must
+// lie in 0.95-1.03 per channel (but the subsurface red, see below). Before calibration it was
+// 0.76 / 0.67 / 0.65.
+namespace {
+
+Rgb furnace_median_ratio(const std::string& mode, int spp, const std::string& calibration) {
+    nlohmann::json doc = nlohmann::json::parse(default_job_text());
+    doc["lights"] = nlohmann::json::array();
+    doc["environment"] = {{"radiance", {1, 1, 1}}};
+    doc["materials"]["default"]["mode"] = mode;
+    doc["materials"]["default"]["calibration"] = calibration;
+    doc["render"]["width"] = doc["render"]["height"] = 128;
+    doc["render"]["spp"] = spp;
+    Job job = parse_job(doc.dump(), "<furnace job>", BLANCH_SOURCE_DIR);
+    GltfAsset asset = load_scene_asset(job);
+    Scene scene = build_scene(job, asset);
+    RenderOptions o;
+    o.quiet = true;
+    RenderResult r = render_image(scene, job.render, o);
+    EXPECT_EQ(r.stats.invalid_samples, 0u);
+    const Image& f = r.film;
+    Vec3 view = normalize(job.camera->at - job.camera->from);
+    std::vector<float> ratios[3];
+    for (int y = 1; y + 1 < f.height; ++y)
+        for (int x = 1; x + 1 < f.width; ++x) {
+            bool interior = true;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) interior &= f.at(x + dx, y + dy, 3) == 1.0f;
+            Vec3 n(f.at(x, y, 7), f.at(x, y, 8), f.at(x, y, 9));
+            if (!interior || dot(n, -view) < 0.5f) continue;
+            for (int c = 0; c < 3; ++c) {
+                float shader = f.at(x, y, 11 + c);
+                if (shader > 0) ratios[c].push_back(f.at(x, y, c) / shader);
+            }
+        }
+    Rgb median;
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_GT(ratios[c].size(), 1000u);
+        auto mid = ratios[c].begin() + ratios[c].size() / 2;
+        std::nth_element(ratios[c].begin(), mid, ratios[c].end());
+        median[c] = *mid;
+    }
+    return median;
+}
+
+}  // namespace
+
+TEST(Calibration, DefaultSkinJobInAFurnaceLooksItsPhotographedColour) {
+    Rgb shader = furnace_median_ratio("shader", 8, "photo");
+    Rgb sss = furnace_median_ratio("subsurface", 32, "photo");
+    std::printf("furnace median beauty/shader: shader %.3f %.3f %.3f, subsurface %.3f %.3f %.3f\n",
+                shader.x, shader.y, shader.z, sss.x, sss.y, sss.z);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_GT(shader[c], 0.95f) << "shader channel " << c;
+        EXPECT_LT(shader[c], 1.03f) << "shader channel " << c;
+        EXPECT_GT(sss[c], 0.95f) << "subsurface channel " << c;
+    }
+    // Green and blue (mean free paths 0.35 and 0.2 mm) stay near the surface: the window.
+    for (int c = 1; c < 3; ++c) EXPECT_LT(sss[c], 1.03f) << "subsurface channel " << c;
+    // Red (1 mm) crosses the hand: in a furnace, light entering the palm and the fingers' sides
+    // leaves through the back, on top of the semi-infinite reflectance the calibration matches
+    // (which the thick-slab test above shows it does within 1 %). Measured 1.04; more than 6 %
+    // would mean the walk or its exit adds energy.
+    EXPECT_LT(sss[0], 1.06f) << "subsurface red";
+    // "calibration": "none" is the behaviour before: clearly dark (0.75 0.66 0.64).
+    Rgb none = furnace_median_ratio("shader", 8, "none");
+    for (int c = 0; c < 3; ++c) EXPECT_LT(none[c], 0.9f) << "uncalibrated channel " << c;
+}
