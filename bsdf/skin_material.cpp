@@ -8,7 +8,6 @@
 namespace blanch {
 
 namespace {
-constexpr float kMinReflectance = 1.0f / 4096.0f;  // keeps −ln finite (DESIGN: c ≥ 1/4096)
 
 /// The stia texel's finger index is read from the nearest texel: interpolating an index
 /// between a finger and its neighbour would name a third finger (paper 5.2: "some care is
@@ -34,7 +33,7 @@ SkinSample SkinMaterial::evaluate(Vec2 uv) const {
     Vec2 st(tex_->stia.sample(uv, 0), tex_->stia.sample(uv, 1));
     const auto& y = y_[size_t(finger)];
     float dq = 0;
-    for (int k = 0; k < 4; ++k) dq += y[size_t(k)] * tex_->eigen.sample(st, k);
+    for (int k = 0; k < kComponents; ++k) dq += y[size_t(k)] * tex_->eigen.sample(st, k);
     s.finger = finger;
     // No change (zero force): exactly the naive albedo, not exp(ln(base)) rounded.
     if (dq == 0) return s;

@@ -23,6 +23,7 @@
 #include "bsdf/coated_diffuse.h"
 #include "bsdf/material.h"
 #include "bsdf/subsurface_lobes.h"
+#include "core/skin_model_constants.h"
 #include "core/texture.h"
 
 namespace blanch {
@@ -46,8 +47,7 @@ struct SkinTextures {
     Rgb sigma_h{0.19f, 0.77f, 0.61f};
 };
 
-constexpr int kFingers = 5;  // 0 thumb, 1 index, 2 middle, 3 ring, 4 pinky
-using FingerCoefficients = std::array<std::array<float, 4>, kFingers>;
+using FingerCoefficients = std::array<std::array<float, kComponents>, kFingers>;
 
 struct SkinParams {
     SkinMode mode = SkinMode::Shader;

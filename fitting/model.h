@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "core/image.h"
+#include "core/skin_model_constants.h"
 #include "core/vec.h"
 #include "fitting/registration.h"
 #include "fitting/spline.h"
 
 namespace blanch::fitting {
 
-constexpr int kMaxComponents = 4;
+constexpr int kMaxComponents = kComponents;  // the eigen textures a model holds, at most
 constexpr const char* kModelFormat = "blanch-fingertip-model";
 constexpr int kModelVersion = 1;
 

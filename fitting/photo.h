@@ -5,11 +5,11 @@
 #include <string>
 
 #include "core/image.h"
+#include "core/skin_model_constants.h"
 
 namespace blanch::fitting {
 
-/// Smallest linear value kept (DESIGN: c ≥ 1/4096).
-constexpr float kMinReflectance = 1.0f / 4096.0f;
+// The smallest linear value kept is blanch::kMinReflectance (core/skin_model_constants.h).
 
 /// Reads any image OpenImageIO reads as 3-channel linear RGB: 8/16-bit files are taken as
 /// sRGB-encoded and decoded through a lookup table (read_image's per-value pow costs more

@@ -6,9 +6,12 @@
 #include <optional>
 #include <string>
 
+#include "core/skin_model_constants.h"
+
 namespace blanch {
 
-constexpr std::array<const char*, 5> kFingerNames = {"thumb", "index", "middle", "ring", "pinky"};
+constexpr std::array<const char*, kFingers> kFingerNames = {"thumb", "index", "middle", "ring",
+                                                            "pinky"};
 
 /// Index of a finger name, or -1.
 inline int finger_index(const std::string& name) {
@@ -18,7 +21,7 @@ inline int finger_index(const std::string& name) {
 }
 
 /// Contact force per finger, newtons; a finger left out is at 0 N.
-using FingerForces = std::array<double, 5>;
+using FingerForces = std::array<double, kFingers>;
 
 /// A force from text: the whole string a finite number >= 0 (newtons), else nullopt.
 inline std::optional<double> parse_force_n(const std::string& text) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "scenes/json_key_lines.h"
+
 namespace blanch {
 
 std::string short_number(double x) {
@@ -13,15 +15,35 @@ std::string short_number(double x) {
     return buf;
 }
 
-int JsonSource::line_of(const std::string& key) const {
+int JsonSource::line_of(const std::string& path) const {
+    std::string p = !path.empty() && path[0] == '.' ? path.substr(1) : path;
+    JsonKeyLines lines = scan_json_key_lines(text);
+    if (auto it = lines.line_of.find(p); it != lines.line_of.end()) return it->second;
+    // Not a key path (e.g. an array element): fall back to the first key of that name.
+    std::string key =
+        p.substr(p.find_last_of('.') == std::string::npos ? 0 : p.find_last_of('.') + 1);
     size_t pos = text.find("\"" + key + "\"");
     if (pos == std::string::npos) return 0;
     return 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(pos), '\n'));
 }
 
+namespace {
+std::string key_path(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+}
+}  // namespace
+
 nlohmann::json parse_json(const JsonSource& src) {
     try {
-        return nlohmann::json::parse(src.text);
+        nlohmann::json doc = nlohmann::json::parse(src.text);
+        // nlohmann keeps the last of repeated keys; a job that says a thing twice is a mistake
+        // (two "environment"s, two "spp"s), so it is refused where the repeat is.
+        JsonKeyLines lines = scan_json_key_lines(src.text);
+        if (!lines.duplicate.empty())
+            throw InputError(src.path, lines.duplicate_line,
+                             "'" + lines.duplicate + "' is given twice (line " +
+                                 std::to_string(lines.line_of.at(lines.duplicate)) + " and here)");
+        return doc;
     } catch (const nlohmann::json::parse_error& e) {
         size_t byte = std::min(e.byte, src.text.size());
         int line =
@@ -58,7 +80,8 @@ Params::Params(const nlohmann::json* obj, std::shared_ptr<const JsonSource> src,
 }
 
 InputError Params::error(const std::string& key, const std::string& what) const {
-    return InputError(src_->path, src_->line_of(key), where_ + "." + key + ": " + what);
+    return InputError(src_->path, src_->line_of(key_path(where_, key)),
+                      where_ + "." + key + ": " + what);
 }
 
 bool Params::has(const std::string& key) const {
@@ -184,7 +207,7 @@ void Params::check_unused() const {
     for (auto it = obj_->begin(); it != obj_->end(); ++it)
         if (!used_->count(it.key()))
             throw InputError(
-                src_->path, src_->line_of(it.key()),
+                src_->path, src_->line_of(key_path(where_, it.key())),
                 "unknown key '" + it.key() + "' in " + (where_.empty() ? "the job" : where_));
 }
 

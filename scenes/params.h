@@ -18,7 +18,9 @@ struct JsonSource {
     std::string path;  // as given by the user; "<built-in>" for built-in jobs
     std::string text;
     std::string base_dir;  // folder relative paths resolve against
-    int line_of(const std::string& key) const;
+    /// The line of the key at `path` ("render.spp", "lights[0].radiance"; a leading '.' is
+    /// ignored), else of the first key named like its last part, else 0.
+    int line_of(const std::string& path) const;
 };
 
 /// `x` in %g form, for messages ("1e+06", not "1000000.000000").

@@ -118,7 +118,9 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose) {
         power.push_back(std::max(1e-6f, scene.lights[i]->power(scene.center, scene.radius)));
         if (scene.lights[i]->is_infinite()) {
             if (scene.environment_index >= 0)
-                throw std::invalid_argument("a scene has at most one environment");
+                throw InputError(job.source ? job.source->path : "<job>",
+                                 job.source ? job.source->line_of("environment") : 0,
+                                 "a scene has at most one environment");
             scene.environment_index = int(i);
         }
     }

@@ -96,3 +96,42 @@ TEST(Job, MissingFileIsAnInputErrorNamingIt) {
         EXPECT_EQ(e.file(), "/nonexistent/job.json");
     }
 }
+
+// A key name used in several objects: the error names the line of the key it is about, not
+// the first textual match (the lights' "radiance" on line 3 here).
+TEST(Job, RepeatedKeyNameReportsItsOwnLine) {
+    const char* text = R"({
+  "scene": "a.glb",
+  "lights": [{"type": "rect", "radiance": [30, 30, 30]}],
+  "environment": {
+    "radiance": [-1, 0.1, 0.1]}
+})";
+    try {
+        parse_job(text, "j.json", "");
+        FAIL() << "a negative radiance was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 5) << e.what();
+    }
+}
+
+// nlohmann::json keeps the last of repeated keys; blanch refuses the repeat, at its line.
+TEST(Job, KeyGivenTwiceInOneObjectIsAnErrorAtTheRepeat) {
+    const char* text = R"({
+  "scene": "a.glb",
+  "environment": {"radiance": [1, 1, 1]},
+  "render": {"spp": 4},
+  "environment": {"radiance": [0.5, 0.5, 0.5]}
+})";
+    try {
+        parse_job(text, "j.json", "");
+        FAIL() << "a second environment was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 5) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'environment' is given twice"), std::string::npos)
+            << e.what();
+    }
+    // The same key in different objects is fine.
+    EXPECT_NO_THROW(parse_job(R"({"scene": "a.glb", "render": {"seed": 1},
+        "lights": [{"type": "sphere", "radius": 0.1}, {"type": "sphere", "radius": 0.2}]})",
+                              "j.json", ""));
+}
