@@ -669,7 +669,7 @@ TEST(SubsurfaceLobes, ThickSlabReproducesTheCoatedDiffuseLobe) {
     const Rgb A(0.8f, 0.55f, 0.3f);
     const float roughness = 0.45f, eta = 1.4f;
     SubsurfaceCoefficients c = coefficients_from_albedo(A, kSkinMfpMm);
-    SubsurfaceEntryBxDF entry{A, roughness, eta, c.sigma_s, c.sigma_t};
+    SubsurfaceEntryBxDF entry{A, roughness, eta, kSkinMfpMm};
     SubsurfaceExitBxDF exit{A, eta};
     CoatedDiffuseBxDF coated{A, roughness, eta};
     constexpr int kBands = 4;
