@@ -1,6 +1,7 @@
 # blanch: offline path tracer for hands whose fingertips change colour with contact force.
 cmake_minimum_required(VERSION 3.20)
-project(blanch LANGUAGES CXX)
+project(blanch VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,6 +45,20 @@ if(TARGET blanch_sim)  # MuJoCo found (sim/CMakeLists.txt): blanch simulate is b
   target_link_libraries(blanch PRIVATE blanch_sim)
   target_compile_definitions(blanch PRIVATE BLANCH_HAVE_MUJOCO)
 endif()
+
+# blanch's data (cli/data_dir.h): the folders of scenes/ that the binary reads at run time.
+# Copied into the build tree as build/share/blanch, so build/blanch finds them beside itself
+# (configure_file re-copies a file that changed); installed as PREFIX/share/blanch, beside
+# PREFIX/bin/blanch. `cmake --install build --prefix P` or `./build.sh install`.
+set(BLANCH_DATA_FOLDERS assets models jobs traces scenarios)
+foreach(folder ${BLANCH_DATA_FOLDERS})
+  file(GLOB_RECURSE data_files CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/scenes
+       ${CMAKE_SOURCE_DIR}/scenes/${folder}/*)
+  foreach(f ${data_files})
+    configure_file(${CMAKE_SOURCE_DIR}/scenes/${f} ${CMAKE_BINARY_DIR}/share/blanch/${f} COPYONLY)
+  endforeach()
+  install(DIRECTORY scenes/${folder} DESTINATION ${CMAKE_INSTALL_DATADIR}/blanch)
+endforeach()
 
 enable_testing()
 add_subdirectory(tests)

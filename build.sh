@@ -2,6 +2,8 @@
 # blanch developer entry point: set up (apt-get what is missing), build, then render or test.
 #   ./build.sh render   set up + build + render the default job to renders/out/default.{exr,png}
 #   ./build.sh test     set up + build + run every test through ctest
+#   ./build.sh install  set up + build + install blanch into PREFIX (default /usr/local):
+#                       PREFIX/bin/blanch and its data in PREFIX/share/blanch
 #   ./build.sh setup    only install missing Debian packages
 #   ./build.sh build    set up + build
 #   ./build.sh sanitize set up + build an ASan + UBSan tree in build-san/ and run every test there
@@ -102,9 +104,16 @@ fuzz() {
 case "${1:-}" in
   setup) setup ;;
   build) build ;;
-  render) build --target blanch; mkdir -p renders/out; ./build/blanch render "${@:2}" ;;
+  render) build --target blanch; ./build/blanch render -o renders/out/default.exr "${@:2}" ;;
   sanitize) sanitize "${@:2}" ;;
   fuzz) fuzz "${@:2}" ;;
   test) build; ctest --test-dir build --output-on-failure --parallel "$(nproc)" "${@:2}" ;;
-  *) echo "usage: ./build.sh setup|build|render|test|sanitize|fuzz" >&2; exit 2 ;;
+  install)
+    build --target blanch
+    prefix="${PREFIX:-/usr/local}"
+    sudo=""
+    if [ ! -w "$(dirname "$prefix")" ] && [ ! -w "$prefix" ] && [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+    $sudo cmake --install build --prefix "$prefix"
+    echo "build.sh: installed $prefix/bin/blanch (data in $prefix/share/blanch)" >&2 ;;
+  *) echo "usage: ./build.sh setup|build|render|test|install|sanitize|fuzz  (install: PREFIX=/usr/local)" >&2; exit 2 ;;
 esac

@@ -1,4 +1,14 @@
+# The `blanch` command. It finds its data beside itself (cli/data_dir.h), never through a path
+# compiled in; --version comes from a header generated at build time (cmake/version.cmake).
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(blanch ${CLI_SOURCES})
 target_link_libraries(blanch PRIVATE blanch_renders)
-target_compile_definitions(blanch PRIVATE BLANCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set(BLANCH_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/blanch_version.h)
+add_custom_target(blanch_version
+  COMMAND ${CMAKE_COMMAND} -DVERSION=${PROJECT_VERSION} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${BLANCH_VERSION_HEADER} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${BLANCH_VERSION_HEADER}
+  COMMENT "blanch version (git describe)")
+add_dependencies(blanch blanch_version)
+target_include_directories(blanch PRIVATE ${CMAKE_BINARY_DIR}/generated)
+install(TARGETS blanch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

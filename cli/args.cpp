@@ -4,14 +4,17 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
+#include "cli/suggest.h"
 #include "core/error.h"
 
 namespace blanch::cli {
 
-ArgParser::ArgParser(std::string command, std::string usage, std::string about)
-    : command_(std::move(command)), usage_(std::move(usage)), about_(std::move(about)) {
+ArgParser::ArgParser(std::string command, std::string about)
+    : command_(std::move(command)), about_(std::move(about)) {
     flag("-h,--help", "show this help and exit", nullptr);
+    flag("--list-options", "print the accepted option names, one per line, and exit", nullptr);
 }
 
 void ArgParser::add(const std::string& names, const std::string& metavar, const std::string& help,
@@ -86,6 +89,18 @@ void ArgParser::positional(const std::string& metavar, const std::string& help, 
     pos_.push_back({metavar, help, required ? 1 : 0, 1, [out](const std::string& v) { *out = v; }});
 }
 
+void ArgParser::require(const std::string& name) {
+    Opt* o = find(name);
+    if (!o) throw std::logic_error("ArgParser::require: no option " + name);
+    o->required = true;
+}
+
+std::vector<std::string> ArgParser::option_names() const {
+    std::vector<std::string> names;
+    for (const auto& o : opts_) names.insert(names.end(), o.names.begin(), o.names.end());
+    return names;
+}
+
 ArgParser::Opt* ArgParser::find(const std::string& name) {
     for (auto& o : opts_)
         for (auto& n : o.names)
@@ -122,9 +137,14 @@ bool ArgParser::parse(const std::vector<std::string>& args) {
                 std::cout << help_text();
                 return false;
             }
+            if (a == "--list-options") {
+                for (const std::string& n : option_names()) std::cout << n << "\n";
+                return false;
+            }
             Opt* o = find(a);
             if (!o)
-                throw UsageError("unknown option '" + a + "' (see blanch " + command_ + " --help)");
+                throw UsageError("unknown option '" + a + "'" + did_you_mean(a, option_names()) +
+                                 " (see blanch " + command_ + " --help)");
             o->seen = true;
             if (o->takes_value) {
                 if (!has_inline) {
@@ -150,27 +170,71 @@ bool ArgParser::parse(const std::vector<std::string>& args) {
         if (taken < p.min_count)
             throw UsageError("missing " + p.metavar + " (see blanch " + command_ + " --help)");
     }
-    if (k < positionals.size()) throw UsageError("unexpected argument '" + positionals[k] + "'");
+    if (k < positionals.size())
+        throw UsageError("unexpected argument '" + positionals[k] + "' (see blanch " + command_ +
+                         " --help)");
+    for (const auto& o : opts_)
+        if (o.required && !o.seen)
+            throw UsageError("missing " + o.names.back() + " " + o.metavar + " (see blanch " +
+                             command_ + " --help)");
     return true;
 }
 
+std::string ArgParser::usage_line() const {
+    std::string u = "usage: blanch " + command_;
+    for (const auto& p : pos_) {
+        std::string m = p.metavar + (p.max_count < 0 || p.max_count > 1 ? "..." : "");
+        u += " " + (p.min_count > 0 ? m : "[" + m + "]");
+    }
+    for (const auto& o : opts_)
+        if (o.required) u += " " + o.names.front() + " " + o.metavar;
+    return u + " [options]";
+}
+
+namespace {
+
+// "  LEFT                  help text wrapped at 100 columns, continued under itself".
+void help_row(std::ostringstream& o, const std::string& left, const std::string& help) {
+    constexpr size_t kIndent = 24, kWidth = 100;
+    o << "  " << left;
+    size_t column = 2 + left.size();
+    if (column + 2 > kIndent) {
+        o << "\n";
+        column = 0;
+    }
+    o << std::string(kIndent - column, ' ');
+    column = kIndent;
+    std::istringstream words(help);
+    bool first = true;
+    for (std::string w; words >> w; first = false) {
+        if (!first && column + 1 + w.size() > kWidth) {
+            o << "\n" << std::string(kIndent, ' ');
+            column = kIndent;
+        } else if (!first) {
+            o << ' ';
+            ++column;
+        }
+        o << w;
+        column += w.size();
+    }
+    o << "\n";
+}
+
+}  // namespace
+
 std::string ArgParser::help_text() const {
     std::ostringstream o;
-    o << "usage: blanch " << command_ << " " << usage_ << "\n\n" << about_ << "\n";
+    o << usage_line() << "\n\n" << about_ << "\n";
     if (!pos_.empty()) {
         o << "\narguments:\n";
-        for (auto& p : pos_)
-            o << "  " << p.metavar
-              << std::string(p.metavar.size() < 22 ? 22 - p.metavar.size() : 1, ' ') << p.help
-              << "\n";
+        for (auto& p : pos_) help_row(o, p.metavar, p.help);
     }
     o << "\noptions:\n";
     for (auto& op : opts_) {
         std::string left;
         for (size_t i = 0; i < op.names.size(); ++i) left += (i ? ", " : "") + op.names[i];
         if (op.takes_value) left += " " + op.metavar;
-        o << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << op.help
-          << "\n";
+        help_row(o, left, op.help + (op.required ? " (required)" : ""));
     }
     return o.str();
 }

@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/data_dir.h"
 #include "cli/render_setup.h"
 #include "core/error.h"
 #include "fitting/model.h"
@@ -38,7 +39,7 @@ int cmd_bake(const Args& args) {
     BakeOptions o;
     double feather = o.feather;
     bool quiet = false;
-    ArgParser p("bake", "[JOB] -o DIR [--model MODEL] [--resolution N]",
+    ArgParser p("bake",
                 "Bakes the stia texture (s, t into the eigen textures, finger index, alpha; paper\n"
                 "section 5.1) and the base colour texture of the job's hand on its UV atlas, from\n"
                 "the skeleton: texels on the back of each distal phalanx are projected onto the\n"
@@ -47,16 +48,16 @@ int cmd_bake(const Args& args) {
                 "fingers.png (each fingertip seen from its back through the baked base).\n"
                 "See docs/bake.md.");
     p.positional("JOB", "job file (JSON); default: the built-in hand job", &job_path, false);
-    p.option("-o,--output", "DIR", "folder to write (created)", &out);
+    add_folder_output(p, &out, "stia.exr, base.exr and PNG previews");
     p.option("--model", "MODEL",
              "fingertip model folder (blanch fit); default: the job's skin "
-             "material's, else scenes/models/default",
+             "material's, else the data folder's models/default",
              &model_dir);
     p.option("--resolution", "N", "texture size N x N (default 1024)", &o.resolution);
     p.option("--feather", "W", "alpha feather width in st units (default 0.2)", &feather);
     p.flag("-q,--quiet", "print nothing on success", &quiet);
     if (!p.parse(args)) return 0;
-    if (out.empty()) throw UsageError("missing -o DIR (see blanch bake --help)");
+    check_folder_output("bake", out);
     if (o.resolution < 8 || o.resolution > 16384) throw UsageError("--resolution must be 8..16384");
     if (!(feather > 0 && feather <= 0.5)) throw UsageError("--feather must be in (0, 0.5]");
     o.feather = float(feather);
@@ -65,9 +66,7 @@ int cmd_bake(const Args& args) {
     jo.job_path = job_path;
     Job job = load_job_with_overrides(jo);
     if (model_dir.empty()) model_dir = model_from_job(job);
-    if (model_dir.empty() &&
-        fs::exists(fs::path(source_dir()) / "scenes/models/default/model.json"))
-        model_dir = (fs::path(source_dir()) / "scenes/models/default").string();
+    if (model_dir.empty()) model_dir = data_path("models/default");
     if (model_dir.empty())
         throw UsageError(
             "no fingertip model: pass --model MODEL (a folder written by 'blanch fit'), or name "

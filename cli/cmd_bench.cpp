@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/data_dir.h"
 #include "cli/render_setup.h"
 #include "core/atomic_file.h"
 #include "renders/ray_benchmark.h"
@@ -14,15 +15,19 @@ namespace blanch::cli {
 
 int cmd_bench(const Args& args) {
     JobOverrides o;
+    o.job_default = "jobs/diffuse.json of the data folder";
+    ImageOutputArgs out;
     int raw_rays_m = 8;
     int walks_k = 200;
     std::string json_out;
     ArgParser p(
-        "bench", "[JOB] [--spp N] [--res WxH] [--threads N] [--raw-mrays M] [--json OUT]",
-        "Renders JOB (default: the built-in hand job) and measures raw Embree throughput on the\n"
-        "same refined mesh in the same run; prints render rays/s, raw rays/s and their ratio.\n"
-        "The image is written as usual (-o to redirect it).");
+        "bench",
+        "Renders JOB (default: the data folder's jobs/diffuse.json, the diffuse hand the README's\n"
+        "headline figure was measured on; docs/performance.md) and measures raw Embree\n"
+        "throughput on the same refined mesh in the same run; prints render rays/s, raw rays/s\n"
+        "and their ratio. The image is written as by blanch render (default ./NAME.exr).");
     o.add_to(p);
+    out.add_to(p, o);
     p.option("--raw-mrays", "M", "millions of raw incoherent rays to trace (default 8)",
              &raw_rays_m);
     p.option("--walks", "K",
@@ -33,8 +38,10 @@ int cmd_bench(const Args& args) {
     if (!p.parse(args)) return 0;
     if (raw_rays_m < 1) throw UsageError("--raw-mrays must be >= 1");
     if (walks_k < 0) throw UsageError("--walks must be >= 0");
+    if (o.job_path.empty()) o.job_path = data_path("jobs/diffuse.json");
     Job job = load_job_with_overrides(o);
-    RenderedJob rendered = render_and_write(job, o);
+    prepare_output("bench", job, out.settings, o.quiet);
+    RenderedJob rendered = render_and_write(job, o, out.settings);
     const Scene& scene = rendered.scene;
     const RenderResult& r = rendered.result;
     RayRates raw =

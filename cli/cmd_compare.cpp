@@ -56,7 +56,7 @@ int cmd_compare(const Args& args) {
     JobOverrides o;
     std::string dir, forces_text;
     ArgParser p(
-        "compare", "[JOB] -o DIR [--forces 0,2,5,10] [render options]",
+        "compare",
         "Renders the naive, shader and subsurface skin modes of JOB (default: the built-in\n"
         "job) with the same seed, and writes the three images, error maps (|a-b| x4), a\n"
         "contact sheet and compare.json with the RMSE of each pair over the skin pixels and\n"
@@ -67,18 +67,20 @@ int cmd_compare(const Args& args) {
         "error with that noise removed (see docs/rendering.md). --forces sweeps the force on\n"
         "the job's pressed fingers (all five if none is pressed) and plots the errors against\n"
         "force.");
-    o.add_to(p);
-    p.option("--forces", "LIST", "comma-separated forces in newtons to sweep", &forces_text);
+    o.add_to(p, JobOverrides::kAll & ~JobOverrides::kMode);  // it renders all three modes
+    add_folder_output(p, &dir,
+                      "the mode images, error maps, diff_A_B.exr, sheet.png, compare.json; with "
+                      "--forces one force_*N/ folder per force, error_vs_force.png and "
+                      "sweep.json");
+    p.option("--forces", "LIST", "comma-separated forces in newtons to sweep, e.g. 0,2,5,10",
+             &forces_text);
     if (!p.parse(args)) return 0;
-    dir = o.output;
-    if (dir.empty()) throw UsageError("-o DIR is required");
-    o.output.clear();
-    if (!o.mode.empty())
-        throw UsageError("--mode makes no sense for compare: it renders all three");
+    check_folder_output("compare", dir);
     std::vector<double> forces;
     if (!forces_text.empty()) forces = parse_force_list(forces_text);  // before any output
     Job job = load_job_with_overrides(o);
     RenderOptions ro = render_options(o);
+    ro.label = "compare";
 
     std::printf("%-12s %8s %12s %12s %12s %10s %10s %10s\n", "", "pixels", "naive-sss",
                 "shader-sss", "naive-shader", "relative", "sss noise", "rel-denois");
@@ -107,7 +109,16 @@ int cmd_compare(const Args& args) {
     PlotSeries shader{
         "RMSE(shader, subsurface)", {}, {}, {0.0f, 0.45f, 0.7f}, PlotSeries::Style::LinePoints};
     nlohmann::json sweep = nlohmann::json::array();
-    for (double F : forces) {
+    for (size_t i = 0; i < forces.size(); ++i) {
+        const double F = forces[i];
+        // Four renders per force (naive, shader, subsurface and subsurface with another seed).
+        char counter[96];
+        std::snprintf(counter, sizeof counter, "render %zu-%zu/%zu", 4 * i + 1, 4 * i + 4,
+                      4 * forces.size());
+        if (!o.quiet)
+            std::cerr << "blanch compare: " << counter << ": force " << F << " N (" << i + 1
+                      << " of " << forces.size() << ")\n";
+        ro.label = std::string("compare ") + counter;
         Job jf = job;
         for (size_t f : pressed) jf.forces_n[f] = F;
         char sub[64];

@@ -19,12 +19,16 @@ int cmd_fit(const Args& args) {
     fitting::FitOptions o;
     bool no_register = false, no_exposure = false, no_report = false, quiet = false, strict = false;
     ArgParser p(
-        "fit", "DIR -o MODEL [options]",
+        "fit",
         "Fits the hemoglobin model (paper section 4) to an example set: sigma_h, eigen textures,\n"
         "force-to-coefficient splines, alpha mask. Writes MODEL/model.json, eigen.exr, mask.exr,\n"
         "base.exr and a report (MODEL/report/). See docs/fitting.md.");
     p.positional("DIR", "example set folder (images + forces.csv or pressure/)", &dir, true);
-    p.option("-o,--output", "MODEL", "model folder to write", &out);
+    p.option("-o,--output", "MODEL",
+             "folder to write (created): the model (model.json, eigen.exr, mask.exr, base.exr) "
+             "and its report/",
+             &out);
+    p.require("-o");
     p.option("--resolution", "R", "longest side of the analysis images (default 256)",
              &o.resolution);
     p.option("--components", "M", "eigen textures to keep, 1..4 (default 4)", &o.components);
@@ -37,7 +41,6 @@ int cmd_fit(const Args& args) {
     p.flag("-q,--quiet", "print nothing on success", &quiet);
     p.flag("--strict", "exit 2 (writing nothing) when the fit looks like junk", &strict);
     if (!p.parse(args)) return 0;
-    if (out.empty()) throw UsageError("missing -o MODEL (see blanch fit --help)");
     if (o.resolution < 8) throw UsageError("--resolution must be at least 8");
     if (o.components < 1 || o.components > fitting::kMaxComponents)
         throw UsageError("--components must be 1..4");
@@ -50,9 +53,20 @@ int cmd_fit(const Args& args) {
     o.register_examples = !no_register;
     o.compensate_exposure = !no_exposure;
 
+    // Stages on stderr (stdout keeps the summary), each with the time since the start.
+    auto stage = [&](const std::string& what) {
+        if (quiet) return;
+        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr, "blanch fit: [%5.2f s] %s\n", s, what.c_str());
+    };
+    stage("reading the example set " + dir);
     fitting::ExampleSet set = fitting::read_example_set(dir, o.force_source);
+    stage("preparing " + std::to_string(set.examples.size()) +
+          " examples (downsample, register, exposure)");
     fitting::PreparedSet prepared = fitting::prepare_examples(set, o);
+    stage("fitting sigma_h, eigen textures and splines");
     fitting::FitResult fit = fitting::fit_model(prepared, o);
+    stage("checking the fit");
     fitting::FitSanity sanity = fitting::check_fit(prepared, fit);
     std::string reasons;
     for (const auto& c : sanity.checks)
@@ -61,14 +75,20 @@ int cmd_fit(const Args& args) {
             reasons += (reasons.empty() ? "" : "; ") + c.message;
         }
     if (strict && !sanity.passed()) throw InputError(dir, "fit rejected (--strict): " + reasons);
+    stage("writing the model to " + out);
     fitting::save_model(fit.model, out);
-    if (!no_report)
-        fitting::write_fit_report(prepared, fit, report.empty() ? out + "/report" : report);
+    const std::string report_dir = report.empty() ? out + "/report" : report;
+    if (!no_report) {
+        stage("writing the report to " + report_dir);
+        fitting::write_fit_report(prepared, fit, report_dir);
+    }
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet) {
         std::cout << fitting::fit_summary(prepared, fit);
-        std::printf("time: %.3f s (read+downsample %.3f s, register %.3f s); model written to %s\n",
+        std::printf("time: %.2f s (read+downsample %.2f s, register %.2f s); model written to %s",
                     seconds, prepared.read_seconds, prepared.register_seconds, out.c_str());
+        if (!no_report) std::printf(", report to %s", report_dir.c_str());
+        std::printf("\n");
     }
     return 0;
 }

@@ -13,7 +13,7 @@ namespace blanch::cli {
 int cmd_info(const Args& args) {
     JobOverrides o;
     ArgParser p(
-        "info", "[JOB]",
+        "info",
         "Prints what JOB (default: the built-in job) resolves to: the glTF asset's materials and\n"
         "joints (world positions, rest pose), the refined mesh and its bounds, the camera and "
         "lights.");

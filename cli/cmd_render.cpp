@@ -1,4 +1,7 @@
-// `blanch render [JOB]`: render a job (or the built-in default) to EXR with AOVs + PNG.
+// `blanch render [JOB]`: render a job (or the built-in default) to an image chosen by the
+// output's extension (renders/render_output.h): EXR with AOVs + PNG preview, PNG, TIFF, JPEG
+// or HDR.
+#include <cstdio>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -10,23 +13,33 @@ namespace blanch::cli {
 
 int cmd_render(const Args& args) {
     JobOverrides o;
+    ImageOutputArgs out;
     ArgParser p(
-        "render", "[JOB] [-o OUT.exr] [--spp N] [--res WxH] [--threads N] [--seed S] [--quiet]",
-        "Renders a job file (docs/job-format.md) with the path tracer and writes an OpenEXR\n"
-        "(beauty R,G,B,A plus albedo, N and Z layers) and an sRGB PNG preview beside it.\n"
-        "With no JOB, renders the built-in default hand job to renders/out/default.exr.");
+        "render",
+        "Renders a job file (docs/job-format.md; samples in the data folder's jobs/, scenes/jobs/\n"
+        "in the source tree) with the path tracer. The output's extension picks the format:\n"
+        ".exr writes every layer (beauty R,G,B,A plus albedo, N, Z and the skin's) as float with\n"
+        "an sRGB PNG preview beside it; .png, .tif and .jpg write the beauty display-referred\n"
+        "(sRGB); .hdr writes it as Radiance float. With no JOB, renders the built-in default\n"
+        "hand job to ./default.exr. An existing output is replaced, with a note on stderr.");
     o.add_to(p);
+    out.add_to(p, o);
     if (!p.parse(args)) return 0;
     Job job = load_job_with_overrides(o);
-    RenderResult r = render_and_write(job, o).result;
+    prepare_output("render", job, out.settings, o.quiet);  // before rendering
+    RenderedJob rendered = render_and_write(job, o, out.settings);
+    const RenderResult& r = rendered.result;
     if (!o.quiet) {
+        char rate[96];
+        std::snprintf(rate, sizeof rate, "%.3g Mrays/s",
+                      double(r.stats.rays) / r.stats.seconds * 1e-6);
         std::cerr << "blanch render: " << job.render.width << "x" << job.render.height << " at "
                   << job.render.spp << " spp, " << r.stats.threads << " threads, "
-                  << r.stats.seconds << " s, " << double(r.stats.rays) / r.stats.seconds * 1e-6
-                  << " Mrays/s";
+                  << format_duration(r.stats.seconds) << ", " << rate;
         if (r.stats.invalid_samples)
             std::cerr << ", " << r.stats.invalid_samples << " non-finite samples dropped";
-        std::cerr << "\n  wrote " << job.output << " and " << preview_path_for(job.output) << "\n";
+        std::cerr << "\n";
+        for (const std::string& f : rendered.written) std::cerr << "  wrote " << f << "\n";
     }
     return 0;
 }

@@ -8,6 +8,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/data_dir.h"
 #include "cli/render_setup.h"
 #include "core/error.h"
 
@@ -28,14 +29,18 @@ int cmd_simulate(const Args& args) {
     double max_steps = 2e6;  // sim::kDefaultMaxSimSteps (sim/ may not be built)
     bool quiet = false;
     ArgParser p(
-        "simulate", "[SCENARIO] -o LOG.jsonl [--duration S] [--rate HZ] [--seed N]",
+        "simulate",
         "Simulates a hand grasping an object in MuJoCo with the paper's grip controller (PD\n"
         "toward a reference grasp plus Jacobian-transpose fingertip forces) and writes the\n"
         "force trace (JSON Lines: time, distal-phalanx normal forces, joint rotations) and a\n"
-        "plot LOG.png. Default scenario: scenes/scenarios/grip-ramp.json.");
-    p.positional("SCENARIO", "scenario file (JSON); default scenes/scenarios/grip-ramp.json",
+        "plot LOG.png beside it. Default scenario: the data folder's scenarios/grip-ramp.json\n"
+        "(scenes/scenarios/ in the source tree).");
+    p.positional("SCENARIO",
+                 "scenario file (JSON); default: the data folder's "
+                 "scenarios/grip-ramp.json",
                  &scenario_path, false);
-    p.option("-o,--output", "LOG.jsonl", "the trace to write (required)", &output);
+    p.option("-o,--output", "LOG.jsonl", "the trace to write (and LOG.png beside it)", &output);
+    p.require("-o");
     p.option("--duration", "S", "simulated seconds (default: the scenario's)", &duration);
     p.option("--rate", "HZ", "log records per second (default: the scenario's, 100)", &rate);
     p.option("--seed", "N", "seed of the object's start jitter (default: the scenario's)", &seed);
@@ -44,7 +49,6 @@ int cmd_simulate(const Args& args) {
              &max_steps);
     p.flag("-q,--quiet", "no summary on stdout", &quiet);
     if (!p.parse(args)) return 0;
-    if (output.empty()) throw UsageError("-o LOG.jsonl is required");
     if (p.given("--duration") && !(duration > 0 && std::isfinite(duration)))
         throw UsageError("--duration must be positive and finite");
     if (p.given("--rate") && !(rate > 0 && std::isfinite(rate)))
@@ -55,12 +59,12 @@ int cmd_simulate(const Args& args) {
     (void)quiet;
     throw std::runtime_error("blanch was built without MuJoCo: install libmujoco-dev and rebuild");
 #else
-    if (scenario_path.empty()) scenario_path = source_dir() + "/scenes/scenarios/grip-ramp.json";
+    if (scenario_path.empty()) scenario_path = data_path("scenarios/grip-ramp.json");
     sim::Scenario sc = sim::load_scenario(scenario_path);
     if (duration > 0) sc.duration_s = duration;
     if (rate > 0) sc.rate_hz = rate;
     if (seed >= 0) sc.seed = unsigned(seed);
-    GltfAsset asset = load_gltf(source_dir() + "/scenes/assets/hand/right.glb");
+    GltfAsset asset = load_gltf(data_path("assets/hand/right.glb"));
     sim::simulation_schedule(sc,
                              long(max_steps));  // refuse an oversized run before building anything
     sim::SimResult r = sim::simulate(sc, asset, {}, long(max_steps));

@@ -1,9 +1,11 @@
 // `blanch synth`: writes a synthetic fingertip capture with known truth (fitting/synth.h).
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/render_setup.h"
 #include "core/error.h"
 #include "fitting/synth.h"
 
@@ -14,12 +16,13 @@ int cmd_synth(const Args& args) {
     std::string size = "512x512";
     double seed = 1;
     ArgParser p(
-        "synth", "-o DIR [options]",
+        "synth",
         "Writes a synthetic example set of a dorsal fingertip pressed at forces 0..~11 N, built "
         "from\n"
         "the paper's model exp(-(alpha_o + q sigma_h)), with the truth beside it (truth.json,\n"
         "truth/dq_*.exr). See docs/synth.md.");
-    p.option("-o,--output", "DIR", "folder to write (created)", &o.out_dir);
+    add_folder_output(p, &o.out_dir,
+                      "the example images, forces.csv, mask.png, truth.json and truth/");
     p.option("--subject", "K", "subject 1, 2 or 3 (the paper's three sigma_h; default 1)",
              &o.subject);
     p.option("--seed", "S", "random seed (default 1)", &seed);
@@ -33,7 +36,7 @@ int cmd_synth(const Args& args) {
              &o.drift);
     p.option("--bits", "B", "PNG bit depth, 8 or 16 (default 16)", &o.bits);
     if (!p.parse(args)) return 0;
-    if (o.out_dir.empty()) throw UsageError("missing -o DIR (see blanch synth --help)");
+    check_folder_output("synth", o.out_dir);
     long long w = 0, h = 0;  // wide, so a huge size is refused rather than wrapped
     if (std::sscanf(size.c_str(), "%lldx%lld", &w, &h) != 2)
         throw UsageError("--size: expected WxH, got '" + size + "'");
@@ -43,7 +46,12 @@ int cmd_synth(const Args& args) {
     if (seed < 0 || seed != double(uint64_t(seed)))
         throw UsageError("--seed must be a non-negative integer");
     o.seed = uint64_t(seed);
+    std::fprintf(stderr, "blanch synth: rendering %d examples of %dx%d into %s ...\n", o.count,
+                 o.width, o.height, o.out_dir.c_str());
+    auto t0 = std::chrono::steady_clock::now();
     fitting::write_synthetic_set(o);
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "blanch synth: done in %s\n", format_duration(s).c_str());
     std::cout << "wrote " << o.count << " examples of subject " << o.subject << " (" << o.width
               << "x" << o.height << ") to " << o.out_dir << "\n";
     return 0;

@@ -14,8 +14,6 @@ int cmd_trace(const Args& args) {
     bool no_filter = false;
     ArgParser p(
         "trace",
-        "[JOB] --log LOG -o DIR [--fps 30] [--frames A-B] [--no-filter] [--dry-run] [render "
-        "options]",
         "Renders an image sequence driven by a recorded force trace (docs/traces.md): CSV\n"
         "(time_s,thumb,index,middle,ring,pinky in newtons) or JSON Lines ({\"t\", \"forces\",\n"
         "\"joints\"}, which may also pose the hand). The forces pass the paper's viscosity\n"
@@ -24,8 +22,12 @@ int cmd_trace(const Args& args) {
         "and, once every frame is finished and ffmpeg is on PATH, trace.mp4. Finished frames\n"
         "are skipped, so a killed run resumes and machines can render disjoint --frames\n"
         "ranges into one folder.");
-    o.add_to(p);
+    o.add_to(p, JobOverrides::kAll & ~JobOverrides::kForce);  // the log gives the forces
+    add_folder_output(p, &o.output,
+                      "frame_NNNN.exr + .png + .json (settings) per frame, forces.png, "
+                      "coefficients.png, frames.csv, sheet.png, trace.mp4");
     p.option("--log", "LOG", "the force trace (.csv or .jsonl)", &t.log_path);
+    p.require("--log");
     p.option("--fps", "FPS", "frames per second of the sequence (default 30)", &t.fps);
     p.option("--frames", "A-B", "render only frames A to B (inclusive, from 1)", &t.frames);
     p.flag("--no-filter", "render the raw forces (no viscosity filter)", &no_filter);
@@ -37,9 +39,7 @@ int cmd_trace(const Args& args) {
     if (!(max_frames >= 1 && max_frames <= 2147483647.0))
         throw UsageError("--max-frames must be 1..2147483647");
     t.max_frames = long(max_frames);
-    if (t.log_path.empty()) throw UsageError("--log LOG is required");
-    if (o.output.empty()) throw UsageError("-o DIR is required");
-    if (!o.forces.empty()) throw UsageError("--force makes no sense for trace: the log gives them");
+    check_folder_output("trace", o.output);
     t.dir = o.output;
     o.output.clear();
     t.filter = !no_filter;

@@ -13,13 +13,15 @@ int cmd_turntable(const Args& args) {
     TurntableOptions t;
     ArgParser p(
         "turntable",
-        "[JOB] -o DIR [--count 36] [--frames A-B] [--fps 12] [--dry-run] [render options]",
         "Renders JOB (default: the built-in hand) from a camera orbiting a full circle about\n"
         "the job camera's up axis through its target, at the job's forces (--force to change\n"
         "them). Writes DIR/frame_0001.exr + .png ..., sheet.png and, once every frame is\n"
         "finished and ffmpeg is on PATH, turntable.mp4. Finished frames are skipped, so a\n"
         "killed run resumes and machines can render disjoint --frames ranges (docs/traces.md).");
     o.add_to(p);
+    add_folder_output(p, &o.output,
+                      "frame_NNNN.exr + .png + .json (settings) per frame, sheet.png, "
+                      "turntable.mp4");
     p.option("--count", "N", "frames in the full circle (default 36)", &t.count);
     p.option("--frames", "A-B", "render only frames A to B (inclusive, from 1)", &t.frames);
     p.option("--fps", "FPS", "frame rate of the MP4 (default 12)", &t.fps);
@@ -31,7 +33,7 @@ int cmd_turntable(const Args& args) {
     if (lights != "orbit" && lights != "fixed")
         throw UsageError("--lights must be orbit or fixed, not '" + lights + "'");
     t.lights_orbit = lights == "orbit";
-    if (o.output.empty()) throw UsageError("-o DIR is required");
+    check_folder_output("turntable", o.output);
     t.dir = o.output;
     o.output.clear();
     t.render.threads = o.threads;

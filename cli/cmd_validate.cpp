@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/render_setup.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "fitting/validate.h"
@@ -17,21 +18,21 @@ int cmd_validate(const Args& args) {
     fitting::FitOptions o;
     bool no_register = false, no_exposure = false;
     ArgParser p(
-        "validate", "DIR... [options]",
+        "validate",
         "Leave-one-out validation over every non-zero example of each set (paper Figure 11):\n"
         "relative error = MSE(synthesised, example) / MSE(zero-force image, example) over the\n"
         "mask. With several sets: the angle between their sigma_h and the Pearson correlation of\n"
         "their first eigen textures (paper section 6).");
     p.positional("DIR", "example set folders", &dirs, 1, -1);
     p.option("--json", "OUT", "JSON results (default OUTDIR/validation.json)", &json_path);
-    p.option("-o,--output", "OUTDIR",
-             "folder for validation.png and validation.json (default ./validation)", &out_dir);
+    add_folder_output(p, &out_dir, "validation.png and validation.json", "validation");
     p.option("--resolution", "R", "longest side of the analysis images (default 256)",
              &o.resolution);
     p.option("--components", "M", "eigen textures, 1..4 (default 4)", &o.components);
     p.flag("--no-register", "do not align the examples", &no_register);
     p.flag("--no-exposure", "do not compensate exposure drift", &no_exposure);
     if (!p.parse(args)) return 0;
+    check_folder_output("validate", out_dir);
     if (o.resolution < 8) throw UsageError("--resolution must be at least 8");
     if (o.components < 1 || o.components > fitting::kMaxComponents)
         throw UsageError("--components must be 1..4");
@@ -48,10 +49,12 @@ int cmd_validate(const Args& args) {
     std::filesystem::create_directories(out_dir);
     fitting::write_validation_plot((std::filesystem::path(out_dir) / "validation.png").string(),
                                    sets);
-    write_text_file(json_path.empty()
-                        ? (std::filesystem::path(out_dir) / "validation.json").string()
-                        : json_path,
-                    fitting::validation_json(sets, pairs));
+    const std::string plot = (std::filesystem::path(out_dir) / "validation.png").string();
+    const std::string json = json_path.empty()
+                                 ? (std::filesystem::path(out_dir) / "validation.json").string()
+                                 : json_path;
+    write_text_file(json, fitting::validation_json(sets, pairs));
+    std::cerr << "blanch validate: wrote " << plot << " and " << json << "\n";
     return 0;
 }
 

@@ -2,8 +2,11 @@
 // (DESIGN: 0 ok, 2 usage error or bad input, 1 other failures). The only place that exits.
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
+#include "cli/suggest.h"
+#include "cli/version.h"
 #include "core/error.h"
 
 namespace {
@@ -15,7 +18,8 @@ struct Command {
 };
 
 const Command kCommands[] = {
-    {"render", blanch::cli::cmd_render, "render a job (default: the built-in hand) to EXR + PNG"},
+    {"render", blanch::cli::cmd_render,
+     "render a job (default: the built-in hand) to .exr (+ .png), .png, .tif, .jpg or .hdr"},
     {"bench", blanch::cli::cmd_bench, "measure render ray rate against raw Embree throughput"},
     {"synth", blanch::cli::cmd_synth, "write a synthetic fingertip capture with known truth"},
     {"fit", blanch::cli::cmd_fit, "fit the hemoglobin model from fingertip photos and forces"},
@@ -38,8 +42,11 @@ void print_help() {
         std::string n = c.name;
         std::cout << "  " << n << std::string(12 - n.size(), ' ') << c.summary << "\n";
     }
-    std::cout << "\nRun 'blanch <command> --help' for a command's options.\n"
-                 "Exit codes: 0 success, 2 usage error or bad input, 1 other failure.\n";
+    std::cout << "\nRun 'blanch <command> --help' for a command's options, 'blanch --version' "
+                 "for the version.\n"
+                 "Data (hand, model, sample jobs, traces, scenarios): share/blanch beside the "
+                 "binary,\nor $BLANCH_DATA. Exit codes: 0 success, 2 usage error or bad input, "
+                 "1 other failure.\n";
 }
 
 }  // namespace
@@ -51,6 +58,10 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     std::string name = argv[1];
+    if (name == "--version" || name == "version") {
+        std::cout << blanch::cli::version_text() << "\n";
+        return 0;
+    }
     blanch::cli::Args args(argv + 2, argv + argc);
     for (const auto& c : kCommands) {
         if (name != c.name) continue;
@@ -67,6 +78,9 @@ int main(int argc, char** argv) {
             return 1;
         }
     }
-    std::cerr << "blanch: error: unknown command '" << name << "' (see blanch --help)\n";
+    std::vector<std::string> names = {"--help", "--version"};
+    for (const auto& c : kCommands) names.push_back(c.name);
+    std::cerr << "blanch: error: unknown command '" << name << "'"
+              << blanch::cli::did_you_mean(name, names) << " (see blanch --help)\n";
     return 2;
 }

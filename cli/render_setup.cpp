@@ -1,32 +1,67 @@
-// Job loading and overrides shared by the rendering commands.
+// Job loading, overrides and outputs shared by the rendering commands.
 #include "cli/render_setup.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <iostream>
 
+#include "cli/data_dir.h"
 #include "core/error.h"
 
-#ifndef BLANCH_SOURCE_DIR
-#define BLANCH_SOURCE_DIR "."
-#endif
+namespace fs = std::filesystem;
 
 namespace blanch::cli {
 
-void JobOverrides::add_to(ArgParser& p) {
-    p.positional("JOB", "job file (JSON); default: the built-in hand job", &job_path, false);
-    p.option("-o,--output", "OUT.exr", "output EXR (a PNG preview is written beside it)", &output);
-    p.option("--spp", "N", "samples per pixel", &spp);
-    p.option("--res", "WxH", "image resolution", &res);
-    p.option("--seed", "S", "random seed", &seed);
-    p.option("--threads", "N", "worker threads; 0 (the default) uses all cores", &threads);
-    p.option("--mode", "MODE", "skin mode for every skin material: naive, shader or subsurface",
-             &mode);
-    p.option("--force", "FINGER=N", "force on a finger in newtons (repeatable), e.g. index=10",
-             &forces);
-    p.flag("-q,--quiet", "no progress output", &quiet);
+void JobOverrides::add_to(ArgParser& p, unsigned which) {
+    p.positional("JOB", "job file (JSON, docs/job-format.md); default: " + job_default, &job_path,
+                 false);
+    if (which & kSpp) p.option("--spp", "N", "samples per pixel (default: the job's)", &spp);
+    if (which & kRes) p.option("--res", "WxH", "image resolution (default: the job's)", &res);
+    if (which & kSeed) p.option("--seed", "S", "random seed (default: the job's)", &seed);
+    if (which & kThreads)
+        p.option("--threads", "N", "worker threads; 0 (the default) uses all cores", &threads);
+    if (which & kMode)
+        p.option("--mode", "MODE", "skin mode for every skin material: naive, shader or subsurface",
+                 &mode);
+    if (which & kForce)
+        p.option("--force", "FINGER=N", "force on a finger in newtons (repeatable), e.g. index=10",
+                 &forces);
+    if (which & kQuiet) p.flag("-q,--quiet", "no progress output", &quiet);
 }
 
-std::string source_dir() {
-    return BLANCH_SOURCE_DIR;
+void ImageOutputArgs::add_to(ArgParser& p, JobOverrides& o) {
+    p.option("-o,--output", "OUT",
+             "image to write, format by extension: .exr (float, every layer, with an sRGB .png "
+             "preview beside it), .png/.tif (sRGB, --bit-depth), .jpg, .hdr; default: the "
+             "job's \"output\", else NAME.exr in the working directory for job NAME.json "
+             "(default.exr for the built-in job)",
+             &o.output);
+    p.option("--bit-depth", "B", ".png and .tif: 8 (default) or 16 bits per channel",
+             &settings.bit_depth);
+    p.option("--exposure", "EV",
+             "scale the previews and display-referred outputs (.png/.tif/.jpg/.hdr) by 2^EV "
+             "(the .exr stays as rendered)",
+             &settings.exposure_ev);
+}
+
+void add_folder_output(ArgParser& p, std::string* dir, const std::string& what,
+                       const std::string& default_dir) {
+    p.option("-o,--output", "DIR",
+             "folder to write (created): " + what +
+                 (default_dir.empty() ? "" : "; default ./" + default_dir),
+             dir);
+    if (default_dir.empty()) p.require("-o");
+}
+
+void check_folder_output(const std::string& command, const std::string& dir) {
+    std::string e = fs::path(dir).extension().string();
+    for (const char* image : {".exr", ".png", ".tif", ".tiff", ".jpg", ".jpeg", ".hdr"})
+        if (e == image)
+            throw UsageError("-o " + dir + ": " + command +
+                             " writes a folder of files, not one image; give a folder name "
+                             "(e.g. -o " +
+                             fs::path(dir).replace_extension("").string() + ")");
 }
 
 RenderOptions render_options(const JobOverrides& o) {
@@ -36,17 +71,22 @@ RenderOptions render_options(const JobOverrides& o) {
     return ro;
 }
 
-RenderedJob render_and_write(const Job& job, const JobOverrides& o) {
+RenderedJob render_and_write(const Job& job, const JobOverrides& o, const OutputSettings& out) {
     GltfAsset asset = load_scene_asset(job);
-    RenderedJob r{build_scene(job, asset), {}};
+    RenderedJob r{build_scene(job, asset), {}, {}};
     r.result = render_image(r.scene, job.render, render_options(o));
-    write_render(job.output, r.result.film);
+    r.written = write_render_output(job.output, r.result.film, out);
     return r;
 }
 
 Job load_job_with_overrides(const JobOverrides& o) {
-    Job job = o.job_path.empty() ? default_job(source_dir()) : load_job(o.job_path);
-    if (!o.output.empty()) job.output = o.output;
+    Job job = o.job_path.empty() ? default_job(data_dir()) : load_job(o.job_path);
+    if (!o.output.empty())
+        job.output = o.output;
+    else if (job.output.empty())
+        job.output =
+            (o.job_path.empty() ? std::string("default") : fs::path(o.job_path).stem().string()) +
+            ".exr";
     if (!o.mode.empty() && o.mode != "naive" && o.mode != "shader" && o.mode != "subsurface")
         throw UsageError("--mode: expected naive, shader or subsurface, got '" + o.mode + "'");
     job.skin_mode_override = o.mode;
@@ -70,6 +110,23 @@ Job load_job_with_overrides(const JobOverrides& o) {
         job.render.height = h;
     }
     return job;
+}
+
+void prepare_output(const std::string& command, const Job& job, const OutputSettings& out,
+                    bool quiet) {
+    for (const std::string& f : check_output(job.output, out))
+        if (!quiet) std::cerr << "blanch " << command << ": note: replacing " << f << "\n";
+}
+
+std::string format_duration(double s) {
+    char buf[48];
+    if (s < 60)
+        std::snprintf(buf, sizeof buf, s < 10 ? "%.2f s" : "%.1f s", s);
+    else if (s < 3600)
+        std::snprintf(buf, sizeof buf, "%ld min %02ld s", std::lround(s) / 60, std::lround(s) % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%d h %02d min", int(s) / 3600, int(s) / 60 % 60);
+    return buf;
 }
 
 }  // namespace blanch::cli

@@ -5,6 +5,10 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -115,6 +119,53 @@ void write_png(const std::string& path, const Image& img, bool srgb_encode) {
     spec.attribute("png:compressionLevel", 2);
     write_atomically(path, [&](const std::string& tmp) {
         write_with_oiio(path, tmp, spec, bytes.data(), OIIO::TypeDesc::UINT8);
+    });
+}
+
+void write_srgb_image(const std::string& path, const Image& img, int bits) {
+    if (bits != 8 && bits != 16) throw std::invalid_argument("write_srgb_image: 8 or 16 bits");
+    const int nc = img.channels >= 3 ? 3 : 1;
+    const size_t n = size_t(img.width) * img.height * nc;
+    const float top = bits == 8 ? 255.0f : 65535.0f;
+    std::vector<uint16_t> words(bits == 16 ? n : 0);
+    std::vector<unsigned char> bytes(bits == 8 ? n : 0);
+    for (size_t p = 0; p < size_t(img.width) * img.height; ++p)
+        for (int c = 0; c < nc; ++c) {
+            float v = img.pixels[p * img.channels + c];
+            if (!std::isfinite(v)) v = 0;
+            long q = std::lround(std::clamp(linear_to_srgb(std::clamp(v, 0.0f, 1.0f)), 0.0f, 1.0f) *
+                                 top);
+            if (bits == 8)
+                bytes[p * nc + c] = (unsigned char)q;
+            else
+                words[p * nc + c] = uint16_t(q);
+        }
+    const OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+    OIIO::ImageSpec spec(img.width, img.height, nc, type);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("png:compressionLevel", 2);
+    spec.attribute("Compression", "jpeg:95");  // JPEG quality; other writers ignore it
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".tif" || ext == ".tiff") spec.attribute("Compression", "zip");
+    const void* data = bits == 8 ? static_cast<const void*>(bytes.data()) : words.data();
+    write_atomically(path,
+                     [&](const std::string& tmp) { write_with_oiio(path, tmp, spec, data, type); });
+}
+
+void write_hdr(const std::string& path, const Image& img) {
+    const int nc = 3;
+    std::vector<float> rgb(size_t(img.width) * img.height * nc);
+    for (size_t p = 0; p < size_t(img.width) * img.height; ++p)
+        for (int c = 0; c < nc; ++c) {
+            float v = img.pixels[p * img.channels + std::min(c, img.channels - 1)];
+            rgb[p * nc + c] = std::isfinite(v) ? std::max(v, 0.0f) : 0.0f;
+        }
+    OIIO::ImageSpec spec(img.width, img.height, nc, OIIO::TypeDesc::FLOAT);
+    spec.attribute("oiio:ColorSpace", "Linear");
+    write_atomically(path, [&](const std::string& tmp) {
+        write_with_oiio(path, tmp, spec, rgb.data(), OIIO::TypeDesc::FLOAT);
     });
 }
 

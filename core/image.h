@@ -46,6 +46,14 @@ void write_exr(const std::string& path, const Image& img);
 /// when `srgb_encode` (alpha never is). Atomic.
 void write_png(const std::string& path, const Image& img, bool srgb_encode = true);
 
+/// Writes the first 3 channels (1 for a grey image) display-referred: clamped to [0, 1],
+/// sRGB-encoded, as 8- or 16-bit integers, in the format of the extension (.png, .tif, .jpg;
+/// JPEG takes 8 only). Atomic.
+void write_srgb_image(const std::string& path, const Image& img, int bits);
+
+/// Writes the first 3 channels as a Radiance HDR (RGBE, linear; negatives clamped). Atomic.
+void write_hdr(const std::string& path, const Image& img);
+
 /// Writes by extension: .exr as write_exr, anything else as write_png.
 void write_image(const std::string& path, const Image& img);
 

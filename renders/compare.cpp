@@ -182,7 +182,7 @@ CompareResult compare_modes(const Job& job_in, const std::string& dir,
         if (m == 3) job.render.seed = job_in.render.seed + 1;
         Scene scene = build_scene(job, asset);
         RenderOptions o = options;
-        o.label = std::string("compare ") + names[m];
+        o.label = options.label + " " + names[m];
         RenderResult r = render_image(scene, job.render, o);
         result.seconds[size_t(m)] = r.stats.seconds;
         films[m] = std::move(r.film);

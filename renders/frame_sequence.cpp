@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
@@ -80,6 +81,73 @@ bool frame_finished(const std::string& exr_path, int width, int height) {
               spec.height == height && spec.nchannels >= 3;
     in->close();
     return ok;
+}
+
+bool FrameSettings::operator==(const FrameSettings& o) const {
+    return width == o.width && height == o.height && spp == o.spp && max_depth == o.max_depth &&
+           seed == o.seed && mode == o.mode && job_hash == o.job_hash && frame == o.frame;
+}
+
+FrameSettings frame_settings(const Job& job, const SequenceFrame& f) {
+    FrameSettings s;
+    s.width = job.render.width;
+    s.height = job.render.height;
+    s.spp = job.render.spp;
+    s.max_depth = job.render.max_depth;
+    s.seed = job.render.seed;
+    s.mode = job.skin_mode_override;
+    // FNV-1a of the job file's text: any edit of the job (camera, lights, materials) counts.
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : job.source ? job.source->text : std::string()) {
+        h ^= c;
+        h *= 0x100000001b3ULL;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)h);
+    s.job_hash = hex;
+    std::ostringstream frame;
+    frame.precision(9);
+    frame << "forces";
+    for (float F : f.forces_n) frame << " " << F;
+    frame << "; " << f.caption;
+    s.frame = frame.str();
+    return s;
+}
+
+std::string settings_path_for(const std::string& exr_path) {
+    return fs::path(exr_path).replace_extension(".json").string();
+}
+
+namespace {
+
+nlohmann::json settings_json(const FrameSettings& s) {
+    return {{"width", s.width},       {"height", s.height},       {"spp", s.spp},
+            {"seed", s.seed},         {"max_depth", s.max_depth}, {"mode", s.mode},
+            {"job_hash", s.job_hash}, {"frame", s.frame}};
+}
+
+}  // namespace
+
+std::string settings_change(const std::string& exr_path, const FrameSettings& want) {
+    const std::string path = settings_path_for(exr_path);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return "no recorded settings";
+    nlohmann::json have = nlohmann::json::parse(read_text_file(path), nullptr, false);
+    if (!have.is_object()) return "unreadable " + fs::path(path).filename().string();
+    const nlohmann::json w = settings_json(want);
+    std::string changes;
+    for (const auto& [key, value] : w.items()) {
+        if (have.contains(key) && have[key] == value) continue;
+        std::string from = have.contains(key) ? have[key].dump() : "none";
+        std::string to = value.dump();
+        if (key == "job_hash") from = "", to = "";
+        std::string c = key == "job_hash"                    ? "the job file changed"
+                        : key == "frame"                     ? "the frame's forces or pose changed"
+                        : key == "mode" && want.mode.empty() ? "mode " + from + " -> the job's"
+                                                             : key + " " + from + " -> " + to;
+        changes += (changes.empty() ? "" : ", ") + c;
+    }
+    return changes;
 }
 
 std::string find_ffmpeg() {
@@ -167,9 +235,10 @@ void write_video(int frame_count, int finished, const SequenceOptions& o, Sequen
 
 std::string sequence_summary(const std::string& dir, int frame_count, const SequenceReport& r) {
     std::ostringstream s;
-    s << "rendered frames " << list_ranges(r.rendered) << " (" << r.rendered.size() << "), skipped "
-      << r.skipped.size() << " already finished; " << r.finished << " of " << frame_count
-      << " frames finished in " << dir << "\n";
+    s << "rendered frames " << list_ranges(r.rendered) << " (" << r.rendered.size();
+    if (!r.stale.empty()) s << "; " << list_ranges(r.stale) << " again, with changed settings";
+    s << "), skipped " << r.skipped.size() << " already finished; " << r.finished << " of "
+      << frame_count << " frames finished in " << dir << "\n";
     if (!r.sheet_path.empty()) s << "  wrote " << r.sheet_path << "\n";
     if (!r.video_path.empty()) s << "  wrote " << r.video_path << "\n";
     return s.str();
@@ -183,33 +252,61 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
     for (size_t i = 0; i < frames.size(); ++i)
         if (frames[i].number != int(i + 1))
             throw std::invalid_argument("render_sequence: frames must be numbered 1..N");
-    auto finished = [&](int n) { return frame_finished(sequence_path(o, n, ".exr"), w, h); };
+    auto on_disk = [&](int n) { return frame_finished(sequence_path(o, n, ".exr"), w, h); };
+    // "" when frame n is finished with this run's settings; else why it must be rendered.
+    auto why_render = [&](int n) -> std::string {
+        if (!on_disk(n)) return "not finished";
+        return settings_change(sequence_path(o, n, ".exr"),
+                               frame_settings(job, frames[size_t(n - 1)]));
+    };
 
+    std::vector<int> todo;
+    std::vector<std::string> reasons;
+    for (int n = o.range.first; n <= o.range.last; ++n) {
+        std::string why = why_render(n);
+        if (why.empty()) {
+            report.skipped.push_back(n);
+        } else {
+            todo.push_back(n);
+            reasons.push_back(why);
+        }
+    }
     if (o.dry_run) {
         for (int n = o.range.first; n <= o.range.last; ++n) {
-            bool done = finished(n);
-            (done ? report.skipped : report.rendered).push_back(n);
-            log << frame_stem(n) << "  " << (done ? "done     " : "to render") << "  "
-                << frames[size_t(n - 1)].caption << "\n";
+            auto it = std::find(todo.begin(), todo.end(), n);
+            std::string state = "done     ";
+            if (it != todo.end()) {
+                const std::string& why = reasons[size_t(it - todo.begin())];
+                state = why == "not finished" ? "to render" : "to render (" + why + ")";
+            }
+            log << frame_stem(n) << "  " << state << "  " << frames[size_t(n - 1)].caption << "\n";
         }
+        report.rendered = todo;
         log << report.rendered.size() << " to render, " << report.skipped.size()
             << " already done, in " << o.dir << "\n";
         return report;
     }
 
     fs::create_directories(o.dir);
+    // On a terminal each frame shows its live progress bar; in a log (stderr not a terminal)
+    // only the one line per frame below, with k/N and the elapsed time.
+    const bool tty = isatty(STDERR_FILENO) == 1;
+    const auto run_start = std::chrono::steady_clock::now();
     std::optional<Scene> scene;
     CameraParams job_camera;
     std::vector<std::shared_ptr<const Light>> job_lights;
     Pose scene_pose;
     FingerForces scene_forces{};
-    for (int n = o.range.first; n <= o.range.last; ++n) {
+    for (size_t k = 0; k < todo.size(); ++k) {
+        const int n = todo[k];
         const SequenceFrame& f = frames[size_t(n - 1)];
         std::string exr = sequence_path(o, n, ".exr");
-        if (finished(n)) {
-            report.skipped.push_back(n);
-            continue;
+        if (reasons[k] != "not finished") {
+            report.stale.push_back(n);
+            log << frame_stem(n) << ": rendering again: " << reasons[k] << "\n";
         }
+        std::error_code ec;
+        fs::remove(settings_path_for(exr), ec);  // no settings until the new frame is whole
         auto start = std::chrono::steady_clock::now();
         Job jf = job;
         jf.forces_n = f.forces_n;
@@ -231,15 +328,24 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
             const RigidMotion m = camera_motion(job_camera, cam);
             for (auto& light : scene->lights) light = std::make_shared<MovedLight>(light, m);
         }
+        char counter[48];
+        std::snprintf(counter, sizeof counter, "frame %zu/%zu", k + 1, todo.size());
         RenderOptions ro = o.render;
-        ro.label = frame_stem(n);
+        ro.label = std::string(counter) + " " + frame_stem(n);
+        if (!tty) ro.quiet = true;
         RenderResult r = render_image(*scene, jf.render, ro);
         write_render(exr, r.film);
+        write_text_file(settings_path_for(exr),
+                        settings_json(frame_settings(job, f)).dump(2) + "\n");
         report.rendered.push_back(n);
-        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        char line[64];
-        std::snprintf(line, sizeof line, " rendered (%.2f s)", s);
-        log << frame_stem(n) << line << "  " << f.caption << "\n";
+        auto now = std::chrono::steady_clock::now();
+        double s = std::chrono::duration<double>(now - start).count();
+        double elapsed = std::chrono::duration<double>(now - run_start).count();
+        double eta = elapsed / double(k + 1) * double(todo.size() - k - 1);
+        char line[160];
+        std::snprintf(line, sizeof line, "%s %s rendered in %.2f s; elapsed %.1f s, ETA %.1f s",
+                      counter, frame_stem(n).c_str(), s, elapsed, eta);
+        log << line << "  " << f.caption << "\n";
     }
     if (!report.skipped.empty())
         log << report.skipped.size() << " frames of " << o.range.first << "-" << o.range.last
@@ -247,7 +353,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
 
     std::vector<int> done;
     for (const SequenceFrame& f : frames)
-        if (o.range.contains(f.number) || finished(f.number)) done.push_back(f.number);
+        if (o.range.contains(f.number) || why_render(f.number).empty()) done.push_back(f.number);
     report.finished = int(done.size());
     write_sheet(frames, done, o, report);
     write_video(int(frames.size()), report.finished, o, report);

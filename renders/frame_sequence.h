@@ -1,8 +1,13 @@
 // An image sequence rendered frame by frame, shared by `blanch trace` and `blanch turntable`
 // (issue 5): frames named by number (frame_0001.exr + .png in one folder), each written
-// atomically (write_render), so a frame whose EXR reads back at the expected size and whose
-// PNG exists is finished. A run skips finished frames: a killed run resumes where it stopped,
-// and a render farm can split the sequence into disjoint --frames ranges. The scene is
+// atomically (write_render), with the settings it was rendered with beside it
+// (frame_0001.json: resolution, spp, seed, max depth, skin mode, a hash of the job text, the
+// frame's forces and caption). A frame is finished when its EXR reads back at the expected
+// size, its PNG exists and its recorded settings equal the run's; a frame rendered with other
+// settings is rendered again, and the log says which setting changed. A run skips finished
+// frames: a killed run resumes where it stopped, and a render farm can split the sequence
+// into disjoint --frames ranges. Progress: "frame k/N" of the frames this run renders, with
+// elapsed time and the sequence's ETA, one line per frame. The scene is
 // re-skinned and re-refined only when a frame's pose differs from the previous frame's; a
 // change of force alone swaps the materials, a change of camera only the camera. After the
 // range, a contact sheet of every finished frame, and an MP4 (ffmpeg, when on PATH) once all
@@ -49,6 +54,24 @@ struct SequenceFrame {
     bool lights_follow_camera = false;
 };
 
+/// What a frame was rendered with (its .json sidecar).
+struct FrameSettings {
+    int width = 0, height = 0, spp = 0, max_depth = 0;
+    uint32_t seed = 0;
+    std::string mode;      // the --mode override, "" for the job's own
+    std::string job_hash;  // of the job file's text, hex
+    std::string frame;     // the frame's forces and caption
+    bool operator==(const FrameSettings& o) const;
+};
+
+/// The settings of frame `f` of `job` as the run would render it.
+FrameSettings frame_settings(const Job& job, const SequenceFrame& f);
+/// The sidecar path of a frame's EXR ("dir/frame_0001.exr" -> "dir/frame_0001.json").
+std::string settings_path_for(const std::string& exr_path);
+/// "" if the settings recorded beside `exr_path` equal `want`; else why not, for the log
+/// ("spp 16 -> 4", "no recorded settings").
+std::string settings_change(const std::string& exr_path, const FrameSettings& want);
+
 struct SequenceOptions {
     std::string dir;
     FrameRange range;      // which frames this run renders
@@ -60,6 +83,7 @@ struct SequenceOptions {
 
 struct SequenceReport {
     std::vector<int> rendered, skipped;  // frame numbers of this run's range
+    std::vector<int> stale;              // of rendered: finished with other settings
     int finished = 0;                    // frames of the whole sequence finished on disk
     int scene_builds = 0;                // full skin + refine + BVH builds
     std::string sheet_path, video_path;  // empty when not written

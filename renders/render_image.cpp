@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/atomic_file.h"
 #include "core/cpu_time.h"
 #include "core/error.h"
 #include "core/filter.h"
@@ -174,12 +175,30 @@ std::string preview_path_for(const std::string& exr_path) {
     return std::filesystem::path(exr_path).replace_extension(".png").string();
 }
 
-void write_render(const std::string& exr_path, const Image& film) {
-    write_exr(exr_path, film);
+Image beauty_image(const Image& film, double exposure_ev) {
+    const float scale = float(std::exp2(exposure_ev));
     Image beauty(film.width, film.height, 3);
     for (size_t p = 0; p < size_t(film.width) * film.height; ++p)
-        for (int c = 0; c < 3; ++c) beauty.pixels[p * 3 + c] = film.pixels[p * film.channels + c];
-    write_png(preview_path_for(exr_path), beauty);
+        for (int c = 0; c < 3; ++c)
+            beauty.pixels[p * 3 + c] = film.pixels[p * film.channels + c] * scale;
+    return beauty;
+}
+
+void write_render(const std::string& exr_path, const Image& film, double exposure_ev) {
+    namespace fs = std::filesystem;
+    const std::string png = preview_path_for(exr_path);
+    const std::string tmp_exr = temporary_path_for(exr_path), tmp_png = temporary_path_for(png);
+    try {
+        write_exr(tmp_exr, film);
+        write_png(tmp_png, beauty_image(film, exposure_ev));
+        fs::rename(tmp_png, png);
+        fs::rename(tmp_exr, exr_path);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp_exr, ec);
+        fs::remove(tmp_png, ec);
+        throw;
+    }
 }
 
 }  // namespace blanch

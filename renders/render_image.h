@@ -48,9 +48,13 @@ void check_render_memory(double needed, double available = -1);
 RenderResult render_image(const Scene& scene, const RenderSettings& settings,
                           const RenderOptions& options);
 
-/// Writes the film as an EXR (all layers) and a PNG preview of the beauty beside it
-/// (same stem, .png), both atomically.
-void write_render(const std::string& exr_path, const Image& film);
+/// Writes the film as an EXR (all layers) and an sRGB PNG preview of the beauty (scaled by
+/// 2^exposure_ev) beside it (same stem, .png). The two are a set: both are written to
+/// temporaries first and renamed only when both are complete (the PNG first), so a failed
+/// preview leaves the previous EXR and PNG in place. Other formats: renders/render_output.h.
+void write_render(const std::string& exr_path, const Image& film, double exposure_ev = 0.0);
 std::string preview_path_for(const std::string& exr_path);
+/// The film's beauty (its first three channels) scaled by 2^exposure_ev.
+Image beauty_image(const Image& film, double exposure_ev = 0.0);
 
 }  // namespace blanch

@@ -9,23 +9,6 @@
 
 namespace blanch {
 
-const char* default_job_text() {
-    return R"({
-  "scene": "scenes/assets/hand/right.glb",
-  "subdivision": {"scheme": "catmull-clark", "level": 2},
-  "camera": {"from": [0.25, -0.25, -0.09], "at": [0.02, -0.07, -0.005],
-             "up": [0.4745, 0.8502, -0.2283], "fov_deg": 30},
-  "lights": [{"type": "rect", "center": [0.4434, 0.1839, -0.2596],
-              "normal": [-0.7881, -0.3941, 0.4729], "size": [0.1343, 0.1343],
-              "radiance": [30, 30, 30]}],
-  "environment": {"radiance": [0.1, 0.1, 0.1]},
-  "materials": {"default": {"type": "skin", "model": "scenes/models/default", "mode": "shader"}},
-  "forces": {"index": 8.0, "middle": 8.0},
-  "render": {"width": 512, "height": 512, "spp": 64, "seed": 0, "max_depth": 8},
-  "output": "renders/out/default.exr"
-})";
-}
-
 constexpr float kMaxCoordinateM = 1e6f;
 
 static CameraParams parse_camera(const Params& p) {
@@ -91,7 +74,9 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         }
         f.check_unused();
     }
-    job.output = top.get_path("output", "renders/out/render.exr");
+    // Unlike the job's inputs, the output is where the user runs blanch: relative to the
+    // working directory, so a job shipped in a read-only data folder renders into the cwd.
+    job.output = top.get_string("output", "");
     top.check_unused();
     return job;
 }
@@ -102,8 +87,8 @@ Job load_job(const std::string& path) {
     return parse_job(text, path, base);
 }
 
-Job default_job(const std::string& source_dir) {
-    return parse_job(default_job_text(), "<built-in job>", source_dir);
+Job default_job(const std::string& data_dir) {
+    return load_job((std::filesystem::path(data_dir) / "jobs" / "default.json").string());
 }
 
 }  // namespace blanch

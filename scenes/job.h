@@ -1,6 +1,7 @@
 // A render job: what to render and how, parsed from a JSON job file (docs/job-format.md).
 // Every key has a default; an unknown key is an error naming the file, line and key.
-// Relative paths resolve against the job file's folder.
+// Relative input paths resolve against the job file's folder; the output against the working
+// directory.
 #pragma once
 #include <memory>
 #include <optional>
@@ -35,8 +36,9 @@ struct Job {
     bool has_lights_key = false;  // "lights" given; else the glTF file's punctual lights are used
     std::optional<Params> materials;  // material name -> params; created with the scene
     RenderSettings render;
-    std::string output;              // .exr path; the PNG preview goes beside it
-    FingerForces forces_n{};         // "forces": newtons per finger (skin material)
+    std::string output;       // "output": image path relative to the working directory; "": derived
+                              // from the job file's name by the CLI (job.json -> job.exr)
+    FingerForces forces_n{};  // "forces": newtons per finger (skin material)
     std::string skin_mode_override;  // --mode from the command line, or empty
     std::shared_ptr<SkinResources> skin_resources = std::make_shared<SkinResources>();
 };
@@ -48,9 +50,9 @@ void apply_force_override(Job& job, const std::string& spec);
 Job load_job(const std::string& path);
 /// Parses job text as if it were the file `path` (base_dir for relative paths).
 Job parse_job(const std::string& text, const std::string& path, const std::string& base_dir);
-/// The built-in default job (the vendored right hand, 3/4 view of the back of the hand).
-Job default_job(const std::string& source_dir);
-/// Its JSON text, with paths relative to the source tree.
-const char* default_job_text();
+/// The built-in default job (the vendored right hand, 3/4 view of the back of the hand,
+/// skin-shaded, index and middle pressed at 8 N): the file jobs/default.json of a data folder
+/// (scenes/ in the source tree, share/blanch installed).
+Job default_job(const std::string& data_dir);
 
 }  // namespace blanch

@@ -7,7 +7,9 @@ foreach(layer core bsdf fitting scenes renders)
     target_link_libraries(test_${layer} PRIVATE blanch_renders GTest::gtest_main)
     target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${layer} PRIVATE
-      BLANCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLANCH_BINARY="$<TARGET_FILE:blanch>")
+      BLANCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLANCH_BINARY="$<TARGET_FILE:blanch>"
+      BLANCH_BUILD_DIR="${CMAKE_BINARY_DIR}" BLANCH_CMAKE="${CMAKE_COMMAND}"
+      BLANCH_PROJECT_VERSION="${PROJECT_VERSION}")
     add_dependencies(test_${layer} blanch)
     gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()

@@ -12,7 +12,7 @@
 using namespace blanch;
 
 TEST(SkinAov, ShaderAlbedoAovIsFigure10AtEveryPixelsHit) {
-    Job job = default_job(BLANCH_SOURCE_DIR);
+    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
     job.render.width = 96;
     job.render.height = 96;
     job.render.spp = 1;

@@ -37,7 +37,7 @@ fs::path scratch(const std::string& name) {
 
 /// The built-in skin job, tiny and quick.
 Job tiny_job() {
-    Job job = default_job(BLANCH_SOURCE_DIR);
+    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
     job.render.width = 24;
     job.render.height = 18;
     job.render.spp = 2;

@@ -20,10 +20,10 @@ static const char* kSampleJob = R"({
   "output": "renders/out/hand.exr"
 })";
 
-TEST(Job, SampleJobParsesWithPathsRelativeToTheJobFile) {
+TEST(Job, SampleJobParsesWithInputsRelativeToTheJobFileAndTheOutputToTheCwd) {
     Job j = parse_job(kSampleJob, "/jobs/hand.json", "/jobs");
     EXPECT_EQ(j.scene_path, "/jobs/scenes/assets/hand/right.glb");
-    EXPECT_EQ(j.output, "/jobs/renders/out/hand.exr");
+    EXPECT_EQ(j.output, "renders/out/hand.exr");
     EXPECT_EQ(j.subdivision_scheme, "catmull-clark");
     EXPECT_EQ(j.subdivision_level, 2);
     ASSERT_TRUE(j.camera.has_value());
@@ -34,6 +34,7 @@ TEST(Job, SampleJobParsesWithPathsRelativeToTheJobFile) {
 
 TEST(Job, MinimalJobTakesDefaults) {
     Job j = parse_job(R"({"scene": "a.glb"})", "j.json", "");
+    EXPECT_EQ(j.output, "");  // derived from the job's name by the CLI
     EXPECT_EQ(j.render.width, 512);
     EXPECT_EQ(j.render.max_depth, 8);
     EXPECT_EQ(j.subdivision_level, 2);

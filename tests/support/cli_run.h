@@ -1,8 +1,10 @@
-// Runs the built `blanch` binary for end-to-end tests: exit code and captured stderr.
+// Runs the built `blanch` binary for end-to-end tests: exit code and captured output.
 #pragma once
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@ struct CliResult {
     int code = -1;
     std::string err;
     double cpu_seconds = 0;  // user + system time of the command (robust on a loaded machine)
+    std::string out;         // stdout, when captured (run_blanch_in)
 };
 
 inline double children_cpu_seconds() {
@@ -21,6 +24,11 @@ inline double children_cpu_seconds() {
     getrusage(RUSAGE_CHILDREN, &u);
     return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
            1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
 }
 
 /// Runs `blanch <args>` (args are passed to the shell as written), stdout discarded.
@@ -33,9 +41,7 @@ inline CliResult run_blanch(const std::string& args) {
     double cpu0 = children_cpu_seconds();
     int status = std::system(cmd.c_str());
     double cpu = children_cpu_seconds() - cpu0;
-    std::ifstream f(errf);
-    std::string err((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err, cpu};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(errf), cpu, ""};
 }
 
 /// Runs `blanch <args>` and returns its stdout (stderr discarded).
@@ -46,8 +52,26 @@ inline std::string run_blanch_stdout(const std::string& args) {
     std::string cmd =
         std::string(BLANCH_BINARY) + " " + args + " >" + outf.string() + " 2>/dev/null";
     [[maybe_unused]] int status = std::system(cmd.c_str());
-    std::ifstream f(outf);
-    return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+    return slurp(outf);
+}
+
+/// Runs `<binary> <args>` in the folder `cwd` (binary: the build's blanch unless given; a
+/// shell word list, e.g. "env X=1 /path/blanch"), capturing stdout and stderr.
+inline CliResult run_blanch_in(const std::filesystem::path& cwd, const std::string& args,
+                               const std::string& binary = BLANCH_BINARY) {
+    namespace fs = std::filesystem;
+    static std::atomic<int> counter{0};
+    const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
+    fs::path errf = fs::temp_directory_path() / ("blanch_cli_err_" + tag + ".txt");
+    fs::path outf = fs::temp_directory_path() / ("blanch_cli_out_" + tag + ".txt");
+    std::string cmd = "cd '" + cwd.string() + "' && " + binary + " " + args + " 2>" +
+                      errf.string() + " >" + outf.string();
+    int status = std::system(cmd.c_str());
+    CliResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(errf), 0, slurp(outf)};
+    std::error_code ec;
+    fs::remove(errf, ec);
+    fs::remove(outf, ec);
+    return r;
 }
 
 }  // namespace blanch::testing

@@ -1,0 +1,94 @@
+// Installation and relocation, end to end: `cmake --install` into a temporary prefix, then the
+// installed blanch renders, synthesises + fits and traces from an empty folder outside the
+// source tree. Its outputs land in that folder, it finds its data under PREFIX/share/blanch,
+// and nothing under the source tree changes (a listing with mtimes before and after).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "support/cli_run.h"
+
+namespace fs = std::filesystem;
+using blanch::testing::CliResult;
+using blanch::testing::run_blanch_in;
+
+namespace {
+
+// Every file under the source tree except the build trees and .git, with its mtime and size.
+std::map<std::string, std::pair<fs::file_time_type, uintmax_t>> listing(const fs::path& root) {
+    std::map<std::string, std::pair<fs::file_time_type, uintmax_t>> files;
+    const fs::path build = fs::weakly_canonical(BLANCH_BUILD_DIR);
+    for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+         ++it) {
+        const fs::path p = it->path();
+        const std::string name = p.filename().string();
+        if (it->is_directory() &&
+            (name == ".git" || name.rfind("build", 0) == 0 || fs::weakly_canonical(p) == build)) {
+            it.disable_recursion_pending();
+            continue;
+        }
+        files[p.string()] = {it->last_write_time(),
+                             it->is_regular_file() ? it->file_size() : uintmax_t(0)};
+    }
+    return files;
+}
+
+}  // namespace
+
+TEST(Install, InstalledBlanchRunsFromAnyFolderAndLeavesTheSourceTreeAlone) {
+    const fs::path tmp = fs::temp_directory_path() / "blanch_install_test";
+    fs::remove_all(tmp);
+    const fs::path prefix = tmp / "prefix", work = tmp / "work";
+    fs::create_directories(work);
+    const auto before = listing(BLANCH_SOURCE_DIR);
+
+    std::string cmd = std::string("'") + BLANCH_CMAKE + "' --install '" + BLANCH_BUILD_DIR +
+                      "' --prefix '" + prefix.string() + "' >" + (tmp / "install.log").string() +
+                      " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << blanch::testing::slurp(tmp / "install.log");
+    const std::string blanch = (prefix / "bin" / "blanch").string();
+    ASSERT_TRUE(fs::exists(blanch));
+    for (const char* data :
+         {"jobs/default.json", "jobs/diffuse.json", "jobs/subsurface.json", "jobs/trace.json",
+          "assets/hand/right.glb", "models/default/model.json", "traces/grasp.jsonl",
+          "scenarios/grip-ramp.json"})
+        EXPECT_TRUE(fs::exists(prefix / "share" / "blanch" / data)) << data;
+
+    // The built-in job, rendered where we are.
+    CliResult r = run_blanch_in(work, "render -q --res 12x8 --spp 1", blanch);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(work / "default.exr"));
+    EXPECT_TRUE(fs::exists(work / "default.png"));
+    // A shipped job by its installed path.
+    const std::string jobs = (prefix / "share" / "blanch" / "jobs").string();
+    r = run_blanch_in(work, "render -q --res 12x8 --spp 1 " + jobs + "/diffuse.json -o d.png",
+                      blanch);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(work / "d.png"));
+    // synth + fit, tiny.
+    r = run_blanch_in(work, "synth -o capture --size 48x48 --count 4", blanch);
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = run_blanch_in(work, "fit capture -o model --resolution 32 --no-report -q", blanch);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(work / "model" / "model.json"));
+    // A trace of the shipped grasp, two frames of it.
+    r = run_blanch_in(work,
+                      "trace " + jobs + "/trace.json --log " +
+                          (prefix / "share/blanch/traces").string() +
+                          "/grasp.jsonl -o grasp --frames 1-2 --res 8x6 --spp 1 --threads 1",
+                      blanch);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(work / "grasp" / "frame_0001.exr"));
+    EXPECT_TRUE(fs::exists(work / "grasp" / "frame_0002.png"));
+    EXPECT_NE(r.err.find("grasp"), std::string::npos) << r.err;  // says where it wrote
+
+    // BLANCH_DATA overrides the installed data: a folder without the data is refused.
+    r = run_blanch_in(work, "render -q --res 4x4 --spp 1 -o e.exr",
+                      "env BLANCH_DATA=/nonexistent " + blanch);
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.err.find("BLANCH_DATA"), std::string::npos) << r.err;
+
+    EXPECT_TRUE(listing(BLANCH_SOURCE_DIR) == before) << "the source tree changed";
+    fs::remove_all(tmp);
+}
