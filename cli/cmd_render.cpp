@@ -30,12 +30,13 @@ int cmd_render(const Args& args) {
     RenderedJob rendered = render_and_write(job, o, out.settings);
     const RenderResult& r = rendered.result;
     if (!o.quiet) {
-        char rate[96];
-        std::snprintf(rate, sizeof rate, "%.3g Mrays/s",
-                      double(r.stats.rays) / r.stats.seconds * 1e-6);
+        // Seconds only (bench/*.sh parse "N threads, S s, R Mrays/s"), 3 significant digits.
+        char timing[96];
+        std::snprintf(timing, sizeof timing,
+                      r.stats.seconds < 10 ? "%.2f s, %.3g Mrays/s" : "%.1f s, %.3g Mrays/s",
+                      r.stats.seconds, double(r.stats.rays) / r.stats.seconds * 1e-6);
         std::cerr << "blanch render: " << job.render.width << "x" << job.render.height << " at "
-                  << job.render.spp << " spp, " << r.stats.threads << " threads, "
-                  << format_duration(r.stats.seconds) << ", " << rate;
+                  << job.render.spp << " spp, " << r.stats.threads << " threads, " << timing;
         if (r.stats.invalid_samples)
             std::cerr << ", " << r.stats.invalid_samples << " non-finite samples dropped";
         std::cerr << "\n";

@@ -35,6 +35,8 @@ int cmd_synth(const Args& args) {
     p.option("--drift", "FRACTION", "exposure drift between shots, e.g. 0.02 (default 0)",
              &o.drift);
     p.option("--bits", "B", "PNG bit depth, 8 or 16 (default 16)", &o.bits);
+    bool quiet = false;
+    p.flag("-q,--quiet", "no progress on stderr", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("synth", o.out_dir);
     long long w = 0, h = 0;  // wide, so a huge size is refused rather than wrapped
@@ -46,12 +48,20 @@ int cmd_synth(const Args& args) {
     if (seed < 0 || seed != double(uint64_t(seed)))
         throw UsageError("--seed must be a non-negative integer");
     o.seed = uint64_t(seed);
-    std::fprintf(stderr, "blanch synth: rendering %d examples of %dx%d into %s ...\n", o.count,
-                 o.width, o.height, o.out_dir.c_str());
+    if (!quiet)
+        std::fprintf(stderr, "blanch synth: %d examples of %dx%d into %s\n", o.count, o.width,
+                     o.height, o.out_dir.c_str());
     auto t0 = std::chrono::steady_clock::now();
+    if (!quiet)
+        o.progress = [&](int done, int total, const std::string& stem) {
+            double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::string eta = done > 0 ? ", ETA " + format_duration(s / done * (total - done)) : "";
+            std::fprintf(stderr, "blanch synth: example %d/%d (%s); elapsed %s%s\n", done + 1,
+                         total, stem.c_str(), format_duration(s).c_str(), eta.c_str());
+        };
     fitting::write_synthetic_set(o);
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "blanch synth: done in %s\n", format_duration(s).c_str());
+    if (!quiet) std::fprintf(stderr, "blanch synth: done in %s\n", format_duration(s).c_str());
     std::cout << "wrote " << o.count << " examples of subject " << o.subject << " (" << o.width
               << "x" << o.height << ") to " << o.out_dir << "\n";
     return 0;

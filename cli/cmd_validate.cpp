@@ -25,7 +25,8 @@ int cmd_validate(const Args& args) {
         "their first eigen textures (paper section 6).");
     p.positional("DIR", "example set folders", &dirs, 1, -1);
     p.option("--json", "OUT", "JSON results (default OUTDIR/validation.json)", &json_path);
-    add_folder_output(p, &out_dir, "validation.png and validation.json", "validation");
+    add_folder_output(p, &out_dir, "validation.png, validation.svg and validation.json",
+                      "validation");
     p.option("--resolution", "R", "longest side of the analysis images (default 256)",
              &o.resolution);
     p.option("--components", "M", "eigen textures, 1..4 (default 4)", &o.components);
@@ -47,14 +48,13 @@ int cmd_validate(const Args& args) {
     auto pairs = fitting::compare_sets(sets);
     std::cout << fitting::validation_table(sets, pairs);
     std::filesystem::create_directories(out_dir);
-    fitting::write_validation_plot((std::filesystem::path(out_dir) / "validation.png").string(),
-                                   sets);
     const std::string plot = (std::filesystem::path(out_dir) / "validation.png").string();
+    fitting::write_validation_plot(plot, sets);
     const std::string json = json_path.empty()
                                  ? (std::filesystem::path(out_dir) / "validation.json").string()
                                  : json_path;
     write_text_file(json, fitting::validation_json(sets, pairs));
-    std::cerr << "blanch validate: wrote " << plot << " and " << json << "\n";
+    std::cerr << "blanch validate: wrote " << plot << " (and .svg) and " << json << "\n";
     return 0;
 }
 

@@ -241,6 +241,7 @@ void write_synthetic_set(const SynthOptions& o) {
     for (int i = 0; i < o.count; ++i) {
         const double force = synth_force(i, o.count, o.max_force_n);
         const std::string stem = stem_of(i);
+        if (o.progress) o.progress(i, o.count, stem);
         // The shot's camera and finger: gain, rigid motion (none for the reference, whose
         // frame is the truth's).
         double gain = 1.0, tx = 0, ty = 0, theta = 0;

@@ -8,6 +8,7 @@
 // sensor noise, sRGB 8/16-bit PNG encoding. Deterministic given the seed.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "core/vec.h"
@@ -25,6 +26,8 @@ struct SynthOptions {
     double jitter_px = 0;  // finger motion between shots: translation up to ±PX, small rotation
     double drift = 0;      // exposure drift: gain in 1 ± FRACTION per shot
     int bits = 16;         // PNG bit depth, 8 or 16
+    /// Called before each stage ("truth", then example i of count) for progress; may be empty.
+    std::function<void(int done, int total, const std::string& stage)> progress;
 };
 
 constexpr int kSynthSubjects = 3;
