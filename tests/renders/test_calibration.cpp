@@ -8,6 +8,7 @@
 
 #include "analytic_scenes.h"
 #include "bsdf/skin_material.h"
+#include "core/atomic_file.h"
 #include "renders/render_image.h"
 #include "scenes/job.h"
 #include "scenes/scene.h"
@@ -122,14 +123,16 @@ TEST(Calibration, SubsurfaceAndShaderModesAgreeOnAThickSlab) {
 namespace {
 
 Rgb furnace_median_ratio(const std::string& mode, int spp, const std::string& calibration) {
-    nlohmann::json doc = nlohmann::json::parse(default_job_text());
+    // The built-in job is the data folder's jobs/default.json, its paths relative to that folder.
+    const std::string data_dir = BLANCH_SOURCE_DIR "/scenes";
+    nlohmann::json doc = nlohmann::json::parse(read_text_file(data_dir + "/jobs/default.json"));
     doc["lights"] = nlohmann::json::array();
     doc["environment"] = {{"radiance", {1, 1, 1}}};
     doc["materials"]["default"]["mode"] = mode;
     doc["materials"]["default"]["calibration"] = calibration;
     doc["render"]["width"] = doc["render"]["height"] = 128;
     doc["render"]["spp"] = spp;
-    Job job = parse_job(doc.dump(), "<furnace job>", BLANCH_SOURCE_DIR);
+    Job job = parse_job(doc.dump(), "<furnace job>", data_dir + "/jobs");
     GltfAsset asset = load_scene_asset(job);
     Scene scene = build_scene(job, asset);
     RenderOptions o;
