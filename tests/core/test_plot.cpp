@@ -2,6 +2,7 @@
 // that fit, shaded spans, PNG and SVG output, and what a person checks by eye: a line y = x lies
 // on the diagonal of the plot area, series colours show, degenerate data does not crash.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -346,7 +347,9 @@ TEST(Plot, SpansAreShaded) {
 // Plots are written as a PNG that OpenImageIO reads at the spec's size and an SVG document of
 // the same size beside it; figures stack their panels.
 TEST(Plot, WritesPngAndSvg) {
-    auto dir = std::filesystem::temp_directory_path() / "blanch_test_plot";
+    // Per process: other checkouts may run this test at the same time.
+    auto dir =
+        std::filesystem::temp_directory_path() / ("blanch_test_plot_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     PlotSpec a;
     a.width = 640, a.height = 300;

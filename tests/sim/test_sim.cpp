@@ -2,6 +2,7 @@
 // forces, Jacobian-transpose torques against virtual work, the log against the trace parser
 // and the skinned hand, determinism, and bad scenario files through the CLI.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -291,7 +292,9 @@ TEST(SimPlot, SharedPaletteAndTheSpringIntervalShaded) {
     // No spring: no span.
     r.spring_s.reset();
     EXPECT_TRUE(sim::simulation_plot(r, "grip")[0].x_spans.empty());
-    auto dir = std::filesystem::temp_directory_path() / "blanch_sim_plot";
+    // Per process: other checkouts may run this test at the same time.
+    auto dir =
+        std::filesystem::temp_directory_path() / ("blanch_sim_plot_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     std::string svg = sim::write_simulation_plot((dir / "pull.png").string(), r, "pull");
     EXPECT_TRUE(std::filesystem::exists(dir / "pull.png"));
