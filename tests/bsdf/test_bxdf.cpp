@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "support/fresnel_quadrature.h"
 #include "tests/bsdf/bxdf_cases.h"
 
 using namespace blanch;
@@ -173,19 +174,6 @@ TEST(Bxdf, NoNanAtDegenerateDirections) {
 
 // ---- the subsurface lobes (bsdf/subsurface_lobes.h) ------------------------------------------
 
-// F_dr(η) = 2 ∫₀¹ F(μ) μ dμ by Simpson on 20 000 panels, from the exact Fresnel equations
-// (fresnel_dielectric is checked against them in test_fresnel.cpp): independent of the
-// d'Eon–Irving fit the lobes use.
-static double fdr_by_quadrature(double eta) {
-    const int n = 20000;
-    double sum = 0;
-    for (int i = 0; i <= n; ++i) {
-        double mu = double(i) / n, w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
-        sum += w * fresnel_dielectric(float(mu), float(eta)) * mu;
-    }
-    return 2 * sum / (3.0 * n);
-}
-
 // Weight = eval / pdf for the entry's coat reflections and the exit lobe. The entry's
 // transmitted samples are not seen by eval (the integrator hands them to the walk), so their
 // weight is checked against the lobe the header describes: energy 1 − F(cos θo), spread as
@@ -261,7 +249,9 @@ TEST(Bxdf, SubsurfaceLobesConserveEnergyExactly) {
                 EXPECT_GE(total[0], through) << c.name;
             } else {
                 const auto& x = std::get<SubsurfaceExitBxDF>(c.bxdf);
-                double fdr_int = 1 - (1 - fdr_by_quadrature(x.eta)) / (double(x.eta) * x.eta);
+                double fdr_int =
+                    1 - (1 - blanch::testing::fresnel_diffuse_reflectance_by_quadrature(x.eta)) /
+                            (double(x.eta) * x.eta);
                 for (int k = 0; k < 3; ++k) {
                     double rho = x.albedo[k];
                     double expected = (1 - fdr_int) / (1 - rho * fdr_int);

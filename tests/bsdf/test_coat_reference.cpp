@@ -18,24 +18,18 @@
 #include "bsdf/bxdf.h"
 #include "core/hash.h"
 #include "core/sampling.h"
+#include "support/fresnel_quadrature.h"
 
 using namespace blanch;
 
 namespace {
 
-double fdr_ext(double eta) {  // 2 ∫₀¹ F(μ) μ dμ, Simpson on 20 000 panels
-    const int n = 20000;
-    double sum = 0;
-    for (int i = 0; i <= n; ++i) {
-        double mu = double(i) / n, w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
-        sum += w * fresnel_dielectric(float(mu), float(eta)) * mu;
-    }
-    return 2 * sum / (3.0 * n);
-}
-
 struct Plastic {
     double eta, fe, fi;
-    explicit Plastic(double e) : eta(e), fe(fdr_ext(e)), fi(1 - (1 - fdr_ext(e)) / (e * e)) {}
+    explicit Plastic(double e)
+        : eta(e),
+          fe(blanch::testing::fresnel_diffuse_reflectance_by_quadrature(e)),
+          fi(1 - (1 - blanch::testing::fresnel_diffuse_reflectance_by_quadrature(e)) / (e * e)) {}
     double directional(double cos_o, double rho) const {
         double f = fresnel_dielectric(float(cos_o), float(eta));
         return f + (1 - f) * (1 - fe) * rho / (eta * eta * (1 - rho * fi));

@@ -47,6 +47,16 @@ inline TriangleMesh icosphere(Vec3 c, float r, int levels) {
     return m;
 }
 
+/// Appends the quad a b c d (counter-clockwise seen from the side n points to) with normal n.
+inline void add_quad(TriangleMesh& m, Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 n) {
+    uint32_t i = uint32_t(m.positions.size());
+    for (Vec3 p : {a, b, c, d}) {
+        m.positions.push_back(p);
+        m.normals.push_back(n);
+    }
+    m.indices.insert(m.indices.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
+}
+
 /// A scene of one mesh with one diffuse material, lights, and a camera.
 inline Scene make_scene(TriangleMesh mesh, Rgb albedo,
                         std::vector<std::shared_ptr<const Light>> lights, CameraParams cam,

@@ -6,6 +6,7 @@
 #include "core/point_light.h"
 #include "core/sphere_light.h"
 #include "renders/render_image.h"
+#include "support/fresnel_quadrature.h"
 
 using namespace blanch;
 using namespace blanch::testing;
@@ -139,17 +140,6 @@ CameraParams far_view() {
     return c;
 }
 
-// 2 ∫₀¹ F(μ) μ dμ from the exact Fresnel equations (Simpson, 20 000 panels).
-double fdr_ext(double eta) {
-    const int n = 20000;
-    double sum = 0;
-    for (int i = 0; i <= n; ++i) {
-        double mu = double(i) / n, w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
-        sum += w * fresnel_dielectric(float(mu), float(eta)) * mu;
-    }
-    return 2 * sum / (3.0 * n);
-}
-
 Scene with_coat(Scene s, Rgb base, float roughness, float ior) {
     s.materials[0] = std::make_unique<CoatedMaterial>(SurfaceColour{base, {}}, roughness, ior);
     return s;
@@ -195,7 +185,7 @@ TEST(Furnace, OpenSphereFurnaceNeedsManyBounces) {
 TEST(Furnace, WhiteCoatedSphereIsBoundedByTheEnvironment) {
     Rgb env(1.0f);
     const float ior = 1.4f;
-    const double lower_rough = 1 - fdr_ext(ior);
+    const double lower_rough = 1 - blanch::testing::fresnel_diffuse_reflectance_by_quadrature(ior);
     for (float roughness : {0.05f, 0.5f}) {
         Scene s =
             with_coat(make_scene(icosphere({0, 0, 0}, 1, 4), Rgb(1.0f),

@@ -61,16 +61,9 @@ namespace {
 
 TriangleMesh corner() {
     TriangleMesh m;
-    auto quad = [&](Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 n) {
-        uint32_t i = uint32_t(m.positions.size());
-        for (Vec3 p : {a, b, c, d}) {
-            m.positions.push_back(p);
-            m.normals.push_back(n);
-        }
-        m.indices.insert(m.indices.end(), {i, i + 1, i + 2, i, i + 2, i + 3});
-    };
-    quad({-1.5f, 0, -1}, {-1.5f, 0, 1.5f}, {1.5f, 0, 1.5f}, {1.5f, 0, -1}, {0, 1, 0});  // floor
-    quad({-1.5f, 0, -1}, {1.5f, 0, -1}, {1.5f, 2, -1}, {-1.5f, 2, -1}, {0, 0, 1});      // wall
+    add_quad(m, {-1.5f, 0, -1}, {-1.5f, 0, 1.5f}, {1.5f, 0, 1.5f}, {1.5f, 0, -1},
+             {0, 1, 0});                                                                   // floor
+    add_quad(m, {-1.5f, 0, -1}, {1.5f, 0, -1}, {1.5f, 2, -1}, {-1.5f, 2, -1}, {0, 0, 1});  // wall
     m.material_ids.assign(m.indices.size() / 3, 0);
     return m;
 }
