@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "scenes/contact_json.h"
 
 namespace blanch {
 
@@ -130,6 +131,15 @@ double parse_number(const std::string& field, int line, const std::string& colum
     return v;
 }
 
+/// Every finger's contact force equals its record force; `given` marks the fingers whose force
+/// the record named (their kContactForce bit).
+void sync_contact_forces(TraceRecord& r, const std::array<bool, kFingers>& given) {
+    for (size_t i = 0; i < r.contacts.size(); ++i) {
+        r.contacts[i].force_n = r.forces_n[i];
+        if (given[i]) r.contacts[i].fields |= kContactForce;
+    }
+}
+
 std::vector<TraceRecord> parse_csv(const std::vector<Line>& lines, const Checker& check) {
     std::vector<TraceRecord> out;
     auto is_skipped = [](const std::string& s) { return blank(s) || trim(s)[0] == '#'; };
@@ -175,6 +185,10 @@ std::vector<TraceRecord> parse_csv(const std::vector<Line>& lines, const Checker
             else
                 r.forces_n[size_t(finger_of[c])] = check.force(v, ln, columns[c]);
         }
+        std::array<bool, kFingers> given{};
+        for (int f : finger_of)
+            if (f >= 0) given[size_t(f)] = true;
+        sync_contact_forces(r, given);
         out.push_back(r);
     }
     return out;
@@ -184,6 +198,29 @@ double json_number(const nlohmann::json& v, int line, const std::string& what,
                    const Checker& check) {
     if (!v.is_number()) throw check.error(line, what + " must be a number");
     return check.finite(v.get<double>(), line, what);
+}
+
+/// The record's "contact" object: per finger its contact state. A finger's force given here
+/// and in "forces" too is an error (`forces_given` says which fingers "forces" named).
+void parse_contact_record(const nlohmann::json& contact, int ln, const Checker& check,
+                          const std::array<bool, kFingers>& forces_given, TraceRecord& r) {
+    if (!contact.is_object())
+        throw check.error(ln,
+                          "\"contact\" must be an object {finger: {\"force_n\": N, "
+                          "\"cop_mm\": [x, y], \"spread_mm\": s, \"dip_deg\": d}}");
+    for (auto it = contact.begin(); it != contact.end(); ++it) {
+        size_t i = size_t(check.finger(it.key(), ln));
+        ContactState c =
+            parse_contact_json(it.value(), it.key(), kMaxForceN,
+                               [&](const std::string& what) { return check.error(ln, what); });
+        if (c.has(kContactForce)) {
+            if (forces_given[i])
+                throw check.error(
+                    ln, "force on " + it.key() + " given twice (in \"forces\" and in \"contact\")");
+            r.forces_n[i] = c.force_n;
+        }
+        r.contacts[i] = c;
+    }
 }
 
 std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const Checker& check) {
@@ -206,10 +243,12 @@ std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const 
         r.line = ln;
         if (!j.contains("t")) throw check.error(ln, "missing time \"t\" (seconds)");
         for (auto it = j.begin(); it != j.end(); ++it)
-            if (it.key() != "t" && it.key() != "forces" && it.key() != "joints")
-                throw check.error(ln,
-                                  "unknown key '" + it.key() + "' (expected t, forces, joints)");
+            if (it.key() != "t" && it.key() != "forces" && it.key() != "joints" &&
+                it.key() != "contact")
+                throw check.error(
+                    ln, "unknown key '" + it.key() + "' (expected t, forces, contact, joints)");
         r.time_s = json_number(j["t"], ln, "time \"t\"", check);
+        std::array<bool, kFingers> forces_given{};
         if (j.contains("forces")) {
             const auto& f = j["forces"];
             if (!f.is_object())
@@ -218,8 +257,13 @@ std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const 
                 int i = check.finger(it.key(), ln);
                 double v = json_number(it.value(), ln, "force on " + it.key(), check);
                 r.forces_n[size_t(i)] = check.force(v, ln, it.key());
+                forces_given[size_t(i)] = true;
             }
         }
+        if (j.contains("contact")) parse_contact_record(j["contact"], ln, check, forces_given, r);
+        for (size_t i = 0; i < r.contacts.size(); ++i)
+            if (r.contacts[i].has(kContactForce)) forces_given[i] = true;
+        sync_contact_forces(r, forces_given);
         if (j.contains("joints")) {
             const auto& js = j["joints"];
             if (!js.is_object())

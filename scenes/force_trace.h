@@ -4,7 +4,10 @@
 //   CSV:        header `time_s,thumb,index,middle,ring,pinky` (any subset and order of the
 //               finger columns; a missing finger column means 0 N), one record per row;
 //   JSON Lines: one object per line, {"t": s, "forces": {finger: N},
-//               "joints": {webxr-joint-name: [x, y, z, w]}}, "forces" and "joints" optional.
+//               "joints": {webxr-joint-name: [x, y, z, w]}}, "forces" and "joints" optional;
+//               "contact": {finger: {"force_n": N, "cop_mm": [x, y], "spread_mm": s,
+//               "dip_deg": d}} gives a finger's contact state (scenes/contact_json.h) beside
+//               or instead of "forces" (a finger's force given by both is an error).
 // A UTF-8 byte order mark and CRLF line ends are accepted; blank lines (and CSV lines starting
 // with '#') are skipped. Every problem is an InputError naming the file and the line.
 #pragma once
@@ -12,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/contact_state.h"
 #include "core/skinning.h"
 #include "scenes/fingers.h"
 
@@ -21,7 +25,10 @@ struct TraceRecord {
     double time_s = 0;
     FingerForces forces_n{};   // 0 N for a finger the record does not name
     std::optional<Pose> pose;  // only the joints the record names (unit quaternions)
-    int line = 0;              // 1-based line in the file, for errors
+    // Per finger the contact state: force_n always equals forces_n; the CoP, spread and DIP
+    // fields are present only where the record's "contact" form gave them.
+    FingerContacts contacts{};
+    int line = 0;  // 1-based line in the file, for errors
 };
 
 struct ForceTrace {

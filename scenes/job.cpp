@@ -5,11 +5,13 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "scenes/contact_json.h"
 #include "scenes/light_registry.h"
 
 namespace blanch {
 
 constexpr float kMaxCoordinateM = 1e6f;
+constexpr double kMaxJobForceN = 1000;
 
 static CameraParams parse_camera(const Params& p) {
     CameraParams c;
@@ -70,7 +72,16 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
             if (i < 0)
                 throw f.error(name,
                               "unknown finger (expected thumb, index, middle, ring or pinky)");
-            job.forces_n[size_t(i)] = f.get_float(name, 0.0f, 0.0f, 1000.0f);
+            if (f.raw(name).is_object()) {
+                job.contacts[size_t(i)] = parse_contact_json(
+                    f.raw(name), name, kMaxJobForceN,
+                    [&](const std::string& what) { return f.error(name, what); });
+                job.forces_n[size_t(i)] = job.contacts[size_t(i)].force_n;
+            } else {
+                job.forces_n[size_t(i)] = f.get_float(name, 0.0f, 0.0f, float(kMaxJobForceN));
+            }
+            job.contacts[size_t(i)].force_n = job.forces_n[size_t(i)];
+            job.contacts[size_t(i)].fields |= kContactForce;
         }
         f.check_unused();
     }
@@ -110,6 +121,9 @@ void apply_force_override(Job& job, const std::string& spec) {
         throw UsageError("--force " + name + ": expected a finite force >= 0 newtons, got '" +
                          value + "'");
     job.forces_n[size_t(i)] = *f;
+    job.contacts[size_t(i)] = ContactState{};
+    job.contacts[size_t(i)].force_n = *f;
+    job.contacts[size_t(i)].fields = kContactForce;
 }
 
 }  // namespace blanch

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/camera.h"
+#include "core/contact_state.h"
 #include "core/light.h"
 #include "scenes/fingers.h"
 #include "scenes/integrator_settings.h"
@@ -39,11 +40,16 @@ struct Job {
     std::string output;       // "output": image path relative to the working directory; "": derived
                               // from the job file's name by the CLI (job.json -> job.exr)
     FingerForces forces_n{};  // "forces": newtons per finger (skin material)
+    // Per finger the contact state from "forces" (a number, or the contact form
+    // {"force_n", "cop_mm", "spread_mm", "dip_deg"}, scenes/contact_json.h); force_n always
+    // equals forces_n.
+    FingerContacts contacts{};
     std::string skin_mode_override;  // --mode from the command line, or empty
     std::shared_ptr<SkinResources> skin_resources = std::make_shared<SkinResources>();
 };
 
-/// Parses "finger=newtons" (the --force option). Throws UsageError.
+/// Parses "finger=newtons" (the --force option), shorthand for the contact form
+/// {"force_n": newtons}: the finger's contact state becomes that force alone. Throws UsageError.
 void apply_force_override(Job& job, const std::string& spec);
 
 /// Parses a job file. Throws InputError (file, line, key) for bad input.

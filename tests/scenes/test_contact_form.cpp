@@ -1,0 +1,143 @@
+// The contact form (issue 14): a trace record's "contact" object and a job's "forces" entry
+// give a finger's full contact state (force, centre of pressure, spread, DIP angle) beside the
+// plain force; every field is validated (exit-2 errors naming the file and line); a force
+// given both ways is an error; `--force index=8` stays the shorthand for {"force_n": 8}.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "scenes/force_trace.h"
+#include "scenes/job.h"
+
+using namespace blanch;
+
+namespace {
+
+void expect_trace_error(const std::string& text, int line, const std::string& fragment) {
+    try {
+        parse_trace(text, "c.jsonl", {});
+        ADD_FAILURE() << "no InputError for:\n" << text;
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), "c.jsonl");
+        EXPECT_EQ(e.line(), line) << e.message();
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.message();
+    }
+}
+
+}  // namespace
+
+TEST(ContactTrace, ContactFormGivesTheStateBesideThePlainForces) {
+    ForceTrace t = parse_trace(
+        "{\"t\": 0, \"forces\": {\"thumb\": 2}}\n"
+        "{\"t\": 0.01, \"forces\": {\"thumb\": 3}, \"contact\": {\"index\": {\"force_n\": 4.5, "
+        "\"cop_mm\": [1.5, -2], \"spread_mm\": 3.25, \"dip_deg\": 12}, \"middle\": "
+        "{\"dip_deg\": -5}}}\n",
+        "c.jsonl", {});
+    ASSERT_EQ(t.records.size(), 2u);
+    const TraceRecord& a = t.records[0];
+    EXPECT_EQ(a.forces_n[0], 2);
+    EXPECT_EQ(a.contacts[0].force_n, 2);
+    EXPECT_EQ(a.contacts[0].fields, kContactForce);
+    EXPECT_EQ(a.contacts[1].fields, 0);  // the index was not named
+
+    const TraceRecord& b = t.records[1];
+    EXPECT_EQ(b.forces_n[0], 3);
+    EXPECT_EQ(b.forces_n[1], 4.5);  // the contact form's force is the record's force
+    const ContactState& c = b.contacts[1];
+    EXPECT_EQ(c.force_n, 4.5);
+    EXPECT_EQ(c.cop_mm[0], 1.5);
+    EXPECT_EQ(c.cop_mm[1], -2);
+    EXPECT_EQ(c.spread_mm, 3.25);
+    EXPECT_EQ(c.dip_deg, 12);
+    EXPECT_TRUE(c.has(kContactForce) && c.has(kContactCop) && c.has(kContactSpread) &&
+                c.has(kContactDip));
+    // A contact without force_n: the force is 0 N (or the "forces" entry), the DIP is known.
+    const ContactState& m = b.contacts[2];
+    EXPECT_EQ(b.forces_n[2], 0);
+    EXPECT_TRUE(m.has(kContactDip));
+    EXPECT_FALSE(m.has(kContactForce) || m.has(kContactCop) || m.has(kContactSpread));
+    EXPECT_EQ(m.dip_deg, -5);
+}
+
+TEST(ContactTrace, ForceInForcesAndContactStateWithoutForceCombine) {
+    ForceTrace t = parse_trace(
+        "{\"t\": 0, \"forces\": {\"index\": 6}, \"contact\": {\"index\": {\"cop_mm\": [0, 3]}}}\n",
+        "c.jsonl", {});
+    const ContactState& c = t.records[0].contacts[1];
+    EXPECT_EQ(t.records[0].forces_n[1], 6);
+    EXPECT_EQ(c.force_n, 6);
+    EXPECT_TRUE(c.has(kContactForce) && c.has(kContactCop));
+    EXPECT_EQ(c.cop_mm[1], 3);
+}
+
+TEST(ContactTrace, CsvForcesFillTheContactForces) {
+    ForceTrace t = parse_trace("time_s,index\n0,2.5\n", "c.csv", {});
+    EXPECT_EQ(t.records[0].contacts[1].force_n, 2.5);
+    EXPECT_TRUE(t.records[0].contacts[1].has(kContactForce));
+    EXPECT_FALSE(t.records[0].contacts[2].has(kContactForce));
+}
+
+TEST(ContactTrace, BadContactsNameFileAndLine) {
+    const std::string ok = "{\"t\": 0}\n";
+    auto rec = [&](const std::string& contact) {
+        return ok + "{\"t\": 0.01, \"contact\": " + contact + "}\n";
+    };
+    expect_trace_error(ok + "{\"t\": 0.01, \"forces\": {\"index\": 1}, \"contact\": {\"index\": "
+                            "{\"force_n\": 2}}}\n",
+                       2, "force on index given twice");
+    expect_trace_error(rec("[1]"), 2, "\"contact\" must be an object");
+    expect_trace_error(rec("{\"palm\": {}}"), 2, "unknown finger 'palm'");
+    expect_trace_error(rec("{\"index\": 3}"), 2, "contact of index must be an object");
+    expect_trace_error(rec("{\"index\": {\"force_n\": -1}}"), 2, "negative");
+    expect_trace_error(rec("{\"index\": {\"force_n\": 2e4}}"), 2, "force on index is 20000 N");
+    expect_trace_error(rec("{\"index\": {\"force_n\": \"2\"}}"), 2, "must be a number");
+    expect_trace_error(rec("{\"index\": {\"cop_mm\": [1]}}"), 2, "cop_mm of index must be [x, y]");
+    expect_trace_error(rec("{\"index\": {\"cop_mm\": [1, 25]}}"), 2, "outside [-20, 20] mm");
+    expect_trace_error(rec("{\"index\": {\"spread_mm\": -0.5}}"), 2, "spread_mm of index");
+    expect_trace_error(rec("{\"index\": {\"dip_deg\": 170}}"), 2, "outside [-45, 110] degrees");
+    expect_trace_error(rec("{\"index\": {\"dip\": 10}}"), 2, "unknown key 'dip'");
+    expect_trace_error(rec("{\"index\": {\"spread_mm\": 1e999}}"), 2, "number overflow");
+}
+
+TEST(ContactJob, ForcesTakeTheContactFormAndTheShorthand) {
+    Job j = parse_job(R"({"scene": "a.glb", "forces": {"thumb": 2,
+        "middle": {"force_n": 8, "cop_mm": [-1, 2], "spread_mm": 4, "dip_deg": 20}}})",
+                      "j.json", "");
+    EXPECT_EQ(j.forces_n[0], 2);
+    EXPECT_EQ(j.forces_n[2], 8);
+    EXPECT_EQ(j.contacts[0].force_n, 2);
+    EXPECT_EQ(j.contacts[0].fields, kContactForce);
+    const ContactState& m = j.contacts[2];
+    EXPECT_EQ(m.force_n, 8);
+    EXPECT_EQ(m.cop_mm[0], -1);
+    EXPECT_EQ(m.cop_mm[1], 2);
+    EXPECT_EQ(m.spread_mm, 4);
+    EXPECT_EQ(m.dip_deg, 20);
+    EXPECT_TRUE(m.has(kContactCop) && m.has(kContactSpread) && m.has(kContactDip));
+
+    // --force middle=5 is shorthand for {"force_n": 5}: the force alone.
+    apply_force_override(j, "middle=5");
+    EXPECT_EQ(j.forces_n[2], 5);
+    EXPECT_EQ(j.contacts[2].force_n, 5);
+    EXPECT_EQ(j.contacts[2].fields, kContactForce);
+    EXPECT_THROW(apply_force_override(j, "middle=-1"), UsageError);
+}
+
+TEST(ContactJob, BadContactFormNamesTheLine) {
+    const std::string text =
+        "{\"scene\": \"a.glb\",\n \"forces\": {\n  \"index\": {\"force_n\": "
+        "8, \"cop_mm\": [0, 40]}}}";
+    try {
+        parse_job(text, "j.json", "");
+        FAIL() << "cop 40 mm accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), "j.json");
+        EXPECT_EQ(e.line(), 3) << e.message();
+        EXPECT_NE(std::string(e.what()).find("cop_mm of index"), std::string::npos) << e.message();
+    }
+    EXPECT_THROW(
+        parse_job(R"({"scene": "a.glb", "forces": {"index": {"force_n": 2000}}})", "j.json", ""),
+        InputError);
+    EXPECT_THROW(
+        parse_job(R"({"scene": "a.glb", "forces": {"index": {"spread": 2}}})", "j.json", ""),
+        InputError);
+}
