@@ -96,6 +96,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             out.depth = hit.t;
             out.normal = hit.ns;
             out.aovs = material.aovs(hit);
+            out.object_id = scene_.object_id(hit);
         }
         if (depth >= max_depth_) break;
 

@@ -28,7 +28,8 @@ struct PathSample {
     Vec3 normal{0, 0, 0};  // world shading normal at the first hit
     float depth = 0;       // distance to the first hit along the ray (0 when none)
     bool hit = false;
-    uint32_t rays = 0;  // rays traced (closest-hit + shadow), for throughput figures
+    int object_id = kIdBackground;  // Scene::object_id of the first hit
+    uint32_t rays = 0;              // rays traced (closest-hit + shadow), for throughput figures
 };
 
 class PathIntegrator {

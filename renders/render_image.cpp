@@ -22,10 +22,10 @@ namespace blanch {
 namespace {
 constexpr int kTile = 16;
 constexpr int kPacket = 16;  // camera rays per Embree packet
-const char* const kChannels[] = {"R",        "G",        "B",   "A",     "albedo.R", "albedo.G",
-                                 "albedo.B", "N.X",      "N.Y", "N.Z",   "Z",        "shader.R",
-                                 "shader.G", "shader.B", "dq",  "finger"};
-constexpr int kNumChannels = 16;
+const char* const kChannels[] = {"R",        "G",        "B",   "A",      "albedo.R", "albedo.G",
+                                 "albedo.B", "N.X",      "N.Y", "N.Z",    "Z",        "shader.R",
+                                 "shader.G", "shader.B", "dq",  "finger", "id"};
+constexpr int kNumChannels = 17;
 }  // namespace
 
 double render_memory_bytes(int width, int height, size_t triangles) {
@@ -49,7 +49,7 @@ void check_render_memory(double needed, double available) {
     if (needed > available) {
         char what[256];
         std::snprintf(what, sizeof what,
-                      "the render needs about %.1f GB (film of 16 float channels, a copy to "
+                      "the render needs about %.1f GB (film of 17 float channels, a copy to "
                       "write it, and the BVH), more than the %.1f GB of memory available; lower "
                       "the resolution (--res)",
                       needed / 1e9, available / 1e9);
@@ -89,7 +89,7 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
                     for (int x = x0; x < x1; ++x) {
                         Rgb L(0), albedo(0), shader(0);
                         Vec3 normal(0);
-                        float depth = 0, alpha = 0, dq = 0, finger = -1;
+                        float depth = 0, alpha = 0, dq = 0, finger = -1, id = kIdBackground;
                         // Camera rays of 16 samples at a time go to Embree as one coherent
                         // packet; each path then continues on its own from its first hit.
                         for (int s0 = 0; s0 < rs.spp; s0 += kPacket) {
@@ -122,7 +122,10 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
                                     continue;
                                 }
                                 L += ps.L;
-                                if (s == 0) finger = ps.hit ? ps.aovs.finger : -1.0f;
+                                if (s == 0) {
+                                    finger = ps.hit ? ps.aovs.finger : -1.0f;
+                                    id = float(ps.object_id);
+                                }
                                 if (ps.hit) {
                                     alpha += 1;
                                     albedo += ps.aovs.albedo;
@@ -156,6 +159,7 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
                         px[13] = sa.z;
                         px[14] = dq * inv_hit;
                         px[15] = finger;
+                        px[16] = id;
                     }
                 rays += tile_rays;
                 invalid += tile_invalid;

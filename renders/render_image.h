@@ -29,13 +29,14 @@ struct RenderStats {
 
 /// Film channels: R G B A, albedo.R/G/B, N.X/Y/Z, Z (depth, metres; 0 where nothing was hit),
 /// and the skin layers: shader.R/G/B (Figure 10 albedo), dq (hemoglobin quantity change),
-/// finger (stia finger index of the pixel's first sample, -1 off the fingertips).
+/// finger (stia finger index of the pixel's first sample, -1 off the fingertips), and id (the
+/// object ID of the first sample's first hit: 0 background, 1 hand, 2 held object; ObjectId).
 struct RenderResult {
     Image film;
     RenderStats stats;
 };
 
-/// Bytes a render of `width` x `height` over `triangles` needs at its peak: the film (16 float
+/// Bytes a render of `width` x `height` over `triangles` needs at its peak: the film (17 float
 /// channels), a copy of it for writing, and the BVH and mesh (about 200 bytes a triangle).
 double render_memory_bytes(int width, int height, size_t triangles);
 

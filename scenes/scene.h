@@ -15,15 +15,24 @@
 
 namespace blanch {
 
+/// Values of the object-ID AOV (the EXR's "id" layer): what a pixel's first camera ray hits.
+enum ObjectId : int { kIdBackground = 0, kIdHand = 1, kIdObject = 2 };
+
 struct Scene {
     std::unique_ptr<EmbreeScene> geometry;
     std::vector<std::unique_ptr<Material>> materials;  // indexed by SurfaceHit::material
+    int object_material = -1;  // index in `materials` of the held object's surface, -1: none
     std::vector<std::shared_ptr<const Light>> lights;
     Distribution1D light_pick;   // by approximate power
     int environment_index = -1;  // the infinite light in `lights`, or -1
     Camera camera;
     Vec3 center;
     float radius = 1;
+
+    /// The object-ID AOV value of a surface hit: the held object or the hand.
+    int object_id(const SurfaceHit& hit) const {
+        return hit.material == object_material ? kIdObject : kIdHand;
+    }
 };
 
 /// Loads the job's glTF asset (once; poses re-skin it).

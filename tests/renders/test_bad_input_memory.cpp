@@ -8,11 +8,11 @@
 using namespace blanch;
 
 TEST(RenderMemory, EstimateCountsFilmCopyAndBvh) {
-    // 1000 x 1000 x 16 floats = 64 MB, twice, plus 200 B a triangle.
-    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 0), 128e6);
-    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 1000), 128e6 + 200e3);
-    // The job limit 16384 x 16384 is 34 GB: no overflow in the arithmetic.
-    EXPECT_NEAR(render_memory_bytes(16384, 16384, 0), 34.36e9, 0.01e9);
+    // 1000 x 1000 x 17 floats = 68 MB, twice, plus 200 B a triangle.
+    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 0), 136e6);
+    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 1000), 136e6 + 200e3);
+    // The job limit 16384 x 16384 is 36.5 GB: no overflow in the arithmetic.
+    EXPECT_NEAR(render_memory_bytes(16384, 16384, 0), 36.51e9, 0.01e9);
 }
 
 TEST(RenderMemory, RefusedWithTheFiguresWhenItDoesNotFit) {
