@@ -296,6 +296,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
     CameraParams job_camera;
     std::vector<std::shared_ptr<const Light>> job_lights;
     Pose scene_pose;
+    std::optional<HeldObject> scene_object;
     FingerForces scene_forces{};
     for (size_t k = 0; k < todo.size(); ++k) {
         const int n = todo[k];
@@ -310,15 +311,19 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
         auto start = std::chrono::steady_clock::now();
         Job jf = job;
         jf.forces_n = f.forces_n;
-        if (!scene || !same_pose(scene_pose, f.pose)) {
-            scene.emplace(build_scene(jf, asset, f.pose));
+        const bool same_object = scene_object.has_value() == f.object.has_value() &&
+                                 (!f.object || (scene_object->shape == f.object->shape &&
+                                                scene_object->pose == f.object->pose));
+        if (!scene || !same_pose(scene_pose, f.pose) || !same_object) {
+            scene.emplace(build_scene(jf, asset, f.pose, f.object));
             job_camera = scene->camera.params();
             job_lights = scene->lights;
             scene_pose = f.pose;
+            scene_object = f.object;
             scene_forces = f.forces_n;
             ++report.scene_builds;
         } else if (scene_forces != f.forces_n) {
-            scene->materials = create_scene_materials(jf, asset);
+            scene->materials = create_scene_materials(jf, asset, f.object.has_value());
             scene_forces = f.forces_n;
         }
         const CameraParams cam = f.camera ? f.camera(job_camera) : job_camera;

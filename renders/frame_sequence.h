@@ -8,9 +8,9 @@
 // frames: a killed run resumes where it stopped, and a render farm can split the sequence
 // into disjoint --frames ranges. Progress: "frame k/N" of the frames this run renders, with
 // elapsed time and the sequence's ETA, one line per frame. The scene is
-// re-skinned and re-refined only when a frame's pose differs from the previous frame's; a
-// change of force alone swaps the materials, a change of camera only the camera. After the
-// range, a contact sheet of every finished frame, and an MP4 (ffmpeg, when on PATH) once all
+// re-skinned and re-refined only when a frame's pose (or held object) differs from the previous
+// frame's; a change of force alone swaps the materials, a change of camera only the camera. After
+// the range, a contact sheet of every finished frame, and an MP4 (ffmpeg, when on PATH) once all
 // frames of the sequence are finished.
 #pragma once
 #include <functional>
@@ -21,6 +21,7 @@
 
 #include "core/skinning.h"
 #include "renders/render_image.h"
+#include "scenes/held_object.h"
 #include "scenes/job.h"
 
 namespace blanch {
@@ -46,6 +47,7 @@ struct SequenceFrame {
     int number = 1;
     FingerForces forces_n{};
     Pose pose;
+    std::optional<HeldObject> object;  // the held object of a simulated grasp, if any
     /// The camera of this frame from the scene's own (the job's) camera; none: unchanged.
     std::function<CameraParams(const CameraParams&)> camera;
     std::string caption;  // a short description (time, forces, angle) for sheets and lists

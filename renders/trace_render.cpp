@@ -1,6 +1,7 @@
 // Trace-driven image sequences: trace -> filter -> frames -> renders, plots; see trace_render.h.
 #include "renders/trace_render.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -116,6 +117,26 @@ std::vector<PlotSpec> trace_coefficient_plot(const fitting::FingertipModel& mode
     return panels;
 }
 
+std::optional<CameraParams> trace_camera(const Job& job, const GltfAsset& asset,
+                                         const std::vector<TraceFrame>& frames,
+                                         const ForceTrace& trace) {
+    if (job.camera) return std::nullopt;
+    std::optional<CameraPreset> preset = job.camera_preset;
+    if (!preset && trace.object) preset = CameraPreset::GraspNails;
+    if (!preset || frames.empty()) return std::nullopt;
+    // At most 64 poses, evenly spread over the sequence (the bounds of a grasp change slowly).
+    std::vector<Pose> poses;
+    std::vector<HeldObject> objects;
+    const size_t step = std::max<size_t>(1, frames.size() / 64);
+    for (size_t i = 0; i < frames.size(); i += step) {
+        poses.push_back(frames[i].pose);
+        if (trace.object && frames[i].object_pose)
+            objects.push_back({*trace.object, *frames[i].object_pose});
+    }
+    return grasp_camera(*preset, grasp_points(asset, poses, objects), job.render.width,
+                        job.render.height, job.camera_preset_fov_deg);
+}
+
 std::optional<std::string> skin_model_dir(const Job& job) {
     if (!job.materials) return std::nullopt;
     for (const std::string& key : job.materials->keys()) {
@@ -141,8 +162,15 @@ TraceRenderResult render_trace(const Job& job, const TraceRenderOptions& o, std:
     std::vector<size_t> fingers = pressed_fingers(trace);
 
     std::vector<SequenceFrame> seq;
-    for (const TraceFrame& f : result.frames)
-        seq.push_back({f.number, f.forces_n, f.pose, nullptr, caption(f, fingers)});
+    for (const TraceFrame& f : result.frames) {
+        SequenceFrame sf{f.number, f.forces_n, f.pose, std::nullopt, nullptr, caption(f, fingers)};
+        if (trace.object && f.object_pose) sf.object = HeldObject{*trace.object, *f.object_pose};
+        seq.push_back(std::move(sf));
+    }
+    if (auto cam = trace_camera(job, asset, result.frames, trace)) {
+        result.camera = cam;
+        for (SequenceFrame& sf : seq) sf.camera = [c = *cam](const CameraParams&) { return c; };
+    }
     SequenceOptions so;
     so.dir = o.dir;
     so.range = parse_frame_range(o.frames, int(seq.size()));

@@ -6,7 +6,9 @@
 // forces.png (raw and filtered force per finger against time, the frames marked),
 // coefficients.png (the skin model's y_k of each pressed finger against time), each with an
 // SVG twin, in the finger palette (scenes/finger_palette.h), and frames.csv (frame, time,
-// filtered force per finger).
+// filtered force per finger). A trace that carries a held object (a simulated grasp's header
+// record and object_pose) renders it with the job's "object" material, and without a job
+// camera is framed by the grasp-nails preset (scenes/camera_preset.h).
 #pragma once
 #include <iosfwd>
 #include <optional>
@@ -37,8 +39,17 @@ struct TraceRenderResult {
     ForceTrace trace;
     std::vector<TraceFrame> frames;  // the whole sequence
     SequenceReport sequence;
-    std::vector<std::string> notes;  // what was skipped and why (y plot, MP4)
+    std::vector<std::string> notes;      // what was skipped and why (y plot, MP4)
+    std::optional<CameraParams> camera;  // the grasp preset's camera, when one framed the run
 };
+
+/// The camera of a whole trace sequence when a grasp preset frames it: the job's
+/// "camera": {"preset": ...}, or, when the job has no camera and the trace carries a held
+/// object, "grasp-nails"; framed on the fingertips (and the object) of all frames, so it does
+/// not move. None when the job's own camera (or the glTF's) applies.
+std::optional<CameraParams> trace_camera(const Job& job, const GltfAsset& asset,
+                                         const std::vector<TraceFrame>& frames,
+                                         const ForceTrace& trace);
 
 /// The model folder of the job's first skin material, if it has one.
 std::optional<std::string> skin_model_dir(const Job& job);

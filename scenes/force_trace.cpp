@@ -223,8 +223,93 @@ void parse_contact_record(const nlohmann::json& contact, int ln, const Checker& 
     }
 }
 
-std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const Checker& check) {
+constexpr double kMaxObjectMm = 1000, kMaxObjectPositionM = 1e3;
+
+/// A size of the held object in millimetres: a number in (0, 1000].
+float object_size_mm(const nlohmann::json& o, const char* key, int ln, const Checker& check) {
+    if (!o.contains(key)) throw check.error(ln, std::string("\"object\" needs \"") + key + "\"");
+    double v = json_number(o[key], ln, std::string("object ") + key, check);
+    if (!(v > 0 && v <= kMaxObjectMm))
+        throw check.error(
+            ln, std::string("object ") + key + " must be in (0, 1000] mm, got " + Checker::fmt(v));
+    return float(v);
+}
+
+/// The header record {"object": {"shape": ..., sizes}} (the held object of a simulated grasp).
+ObjectShape parse_object_header(const nlohmann::json& j, int ln, const Checker& check) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+        if (it.key() != "object")
+            throw check.error(ln, "unknown key '" + it.key() +
+                                      "' in the header record (expected only \"object\")");
+    const nlohmann::json& o = j["object"];
+    if (!o.is_object() || !o.contains("shape") || !o["shape"].is_string())
+        throw check.error(ln,
+                          "\"object\" must be {\"shape\": \"box\" | \"cylinder\" | "
+                          "\"sphere\", sizes in mm}");
+    ObjectShape s;
+    const std::string shape = o["shape"];
+    std::set<std::string> keys;
+    if (shape == "box") {
+        s.type = ObjectShape::Type::Box;
+        keys = {"shape", "size_mm"};
+        if (!o.contains("size_mm") || !o["size_mm"].is_array() || o["size_mm"].size() != 3)
+            throw check.error(ln, "a box object needs \"size_mm\": [x, y, z] (full edges)");
+        for (int k = 0; k < 3; ++k) {
+            double v = json_number(o["size_mm"][size_t(k)], ln, "object size_mm", check);
+            if (!(v > 0 && v <= kMaxObjectMm))
+                throw check.error(ln,
+                                  "object size_mm must be in (0, 1000] mm, got " + Checker::fmt(v));
+            s.size_mm[k] = float(v);
+        }
+    } else if (shape == "cylinder") {
+        s.type = ObjectShape::Type::Cylinder;
+        keys = {"shape", "radius_mm", "height_mm"};
+        s.radius_mm = object_size_mm(o, "radius_mm", ln, check);
+        s.height_mm = object_size_mm(o, "height_mm", ln, check);
+    } else if (shape == "sphere") {
+        s.type = ObjectShape::Type::Sphere;
+        keys = {"shape", "radius_mm"};
+        s.radius_mm = object_size_mm(o, "radius_mm", ln, check);
+    } else {
+        throw check.error(
+            ln, "unknown object shape '" + shape + "' (expected box, cylinder or sphere)");
+    }
+    for (auto it = o.begin(); it != o.end(); ++it)
+        if (!keys.count(it.key()))
+            throw check.error(ln, "unknown key '" + it.key() + "' in the " + shape + " object");
+    return s;
+}
+
+/// A record's "object_pose": {"position_m": [x, y, z], "rotation": [x, y, z, w]}.
+ObjectPose parse_object_pose(const nlohmann::json& p, int ln, const Checker& check) {
+    const char* form =
+        "\"object_pose\" must be {\"position_m\": [x, y, z], \"rotation\": "
+        "[x, y, z, w]}";
+    if (!p.is_object() || !p.contains("position_m") || !p.contains("rotation"))
+        throw check.error(ln, form);
+    for (auto it = p.begin(); it != p.end(); ++it)
+        if (it.key() != "position_m" && it.key() != "rotation")
+            throw check.error(ln, "unknown key '" + it.key() + "' in \"object_pose\"");
+    const auto &pos = p["position_m"], &rot = p["rotation"];
+    if (!pos.is_array() || pos.size() != 3 || !rot.is_array() || rot.size() != 4)
+        throw check.error(ln, form);
+    ObjectPose out;
+    for (int k = 0; k < 3; ++k) {
+        double v = json_number(pos[size_t(k)], ln, "object position", check);
+        if (std::abs(v) > kMaxObjectPositionM)
+            throw check.error(ln, "object position " + Checker::fmt(v) + " m is beyond +-1000 m");
+        out.position_m[k] = float(v);
+    }
+    double c[4];
+    for (size_t k = 0; k < 4; ++k) c[k] = json_number(rot[k], ln, "object rotation", check);
+    out.rotation = check.quaternion(c[0], c[1], c[2], c[3], ln, "the object");
+    return out;
+}
+
+std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const Checker& check,
+                                          std::optional<ObjectShape>* object) {
     std::vector<TraceRecord> out;
+    bool first = true;
     for (const Line& l : lines) {
         if (blank(l.text)) continue;
         const int ln = l.number;
@@ -239,14 +324,22 @@ std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const 
         }
         if (!j.is_object())
             throw check.error(ln, "expected a JSON object {\"t\": s, \"forces\": {...}}");
+        if (j.contains("object") && !j.contains("t")) {  // the header record
+            if (!first)
+                throw check.error(ln, "the \"object\" header record must be the first line");
+            *object = parse_object_header(j, ln, check);
+            first = false;
+            continue;
+        }
+        first = false;
         TraceRecord r;
         r.line = ln;
         if (!j.contains("t")) throw check.error(ln, "missing time \"t\" (seconds)");
         for (auto it = j.begin(); it != j.end(); ++it)
             if (it.key() != "t" && it.key() != "forces" && it.key() != "joints" &&
-                it.key() != "contact")
-                throw check.error(
-                    ln, "unknown key '" + it.key() + "' (expected t, forces, contact, joints)");
+                it.key() != "contact" && it.key() != "object_pose")
+                throw check.error(ln, "unknown key '" + it.key() +
+                                          "' (expected t, forces, contact, joints, object_pose)");
         r.time_s = json_number(j["t"], ln, "time \"t\"", check);
         std::array<bool, kFingers> forces_given{};
         if (j.contains("forces")) {
@@ -282,6 +375,8 @@ std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const 
             }
             r.pose = std::move(pose);
         }
+        if (j.contains("object_pose"))
+            r.object_pose = parse_object_pose(j["object_pose"], ln, check);
         out.push_back(std::move(r));
     }
     return out;
@@ -312,7 +407,7 @@ ForceTrace parse_trace(const std::string& text, const std::string& path,
     trace.path = path;
     trace.records = detect_trace_format(path, text) == TraceFormat::Csv
                         ? parse_csv(lines, check)
-                        : parse_json_lines(lines, check);
+                        : parse_json_lines(lines, check, &trace.object);
     if (trace.records.empty()) throw InputError(path, "the trace has no records");
     for (size_t i = 1; i < trace.records.size(); ++i) {
         const TraceRecord &a = trace.records[i - 1], &b = trace.records[i];

@@ -8,6 +8,10 @@
 //               "contact": {finger: {"force_n": N, "cop_mm": [x, y], "spread_mm": s,
 //               "dip_deg": d}} gives a finger's contact state (scenes/contact_json.h) beside
 //               or instead of "forces" (a finger's force given by both is an error).
+//               a simulated grasp adds a header line {"object": {"shape": "box", "size_mm":
+//               [x, y, z]}} (or cylinder radius_mm/height_mm, sphere radius_mm) before the
+//               first record, and per record "object_pose": {"position_m": [x, y, z],
+//               "rotation": [x, y, z, w]} (scenes/held_object.h, docs/traces.md).
 // A UTF-8 byte order mark and CRLF line ends are accepted; blank lines (and CSV lines starting
 // with '#') are skipped. Every problem is an InputError naming the file and the line.
 #pragma once
@@ -18,6 +22,7 @@
 #include "core/contact_state.h"
 #include "core/skinning.h"
 #include "scenes/fingers.h"
+#include "scenes/held_object.h"
 
 namespace blanch {
 
@@ -28,12 +33,14 @@ struct TraceRecord {
     // Per finger the contact state: force_n always equals forces_n; the CoP, spread and DIP
     // fields are present only where the record's "contact" form gave them.
     FingerContacts contacts{};
-    int line = 0;  // 1-based line in the file, for errors
+    std::optional<ObjectPose> object_pose;  // where the held object is, if the record says
+    int line = 0;                           // 1-based line in the file, for errors
 };
 
 struct ForceTrace {
     std::string path;
-    std::vector<TraceRecord> records;  // at least one, times strictly increasing
+    std::vector<TraceRecord> records;   // at least one, times strictly increasing
+    std::optional<ObjectShape> object;  // the header record's held object, if any
 };
 
 enum class TraceFormat { Csv, JsonLines };

@@ -49,11 +49,34 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         job.subdivision_level = s.get_int("level", 2, 0, 5);
         s.check_unused();
     }
-    if (top.has("camera")) job.camera = parse_camera(top.child("camera"));
+    if (top.has("camera")) {
+        Params c = top.child("camera");
+        if (c.has("preset")) {
+            std::string name = c.get_string("preset", "");
+            job.camera_preset = camera_preset_from_name(name);
+            if (!job.camera_preset)
+                throw c.error("preset", "unknown camera preset '" + name +
+                                            "' (expected \"grasp-nails\" or \"grasp-side\")");
+            job.camera_preset_fov_deg = c.get_float("fov_deg", 30.0f, 0.01f, 179.0f);
+            for (const char* k : {"from", "at", "up", "aperture_radius_m", "focus_distance_m"})
+                if (c.has(k))
+                    throw c.error(k,
+                                  "a preset camera places itself; give either \"preset\" or "
+                                  "from/at/up");
+            c.check_unused();
+        } else {
+            job.camera = parse_camera(c);
+        }
+    }
     job.has_lights_key = top.has("lights");
     for (const Params& lp : top.array("lights")) job.lights.push_back(create_light(lp));
     if (top.has("environment")) job.lights.push_back(create_environment(top.child("environment")));
     if (top.has("materials")) job.materials = top.child("materials");
+    if (top.has("object")) {
+        Params o = top.child("object");
+        if (o.has("material")) job.object_material = o.child("material");
+        o.check_unused();
+    }
     if (top.has("render")) {
         Params r = top.child("render");
         job.render.width = r.get_int("width", 512, 1, 16384);

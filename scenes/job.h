@@ -11,6 +11,7 @@
 #include "core/camera.h"
 #include "core/contact_state.h"
 #include "core/light.h"
+#include "scenes/camera_preset.h"
 #include "scenes/fingers.h"
 #include "scenes/integrator_settings.h"
 #include "scenes/params.h"
@@ -32,10 +33,17 @@ struct Job {
     std::string scene_path;
     std::string subdivision_scheme = "auto";  // "auto" | "loop" | "catmull-clark"
     int subdivision_level = 2;
-    std::optional<CameraParams> camera;                // none: the glTF camera, else auto framing
+    std::optional<CameraParams> camera;  // none: the glTF camera, else auto framing
+    // "camera": {"preset": "grasp-nails" | "grasp-side", "fov_deg": 30} (scenes/camera_preset.h):
+    // framed on the fingertips when the scene is built; `camera` is then none.
+    std::optional<CameraPreset> camera_preset;
+    float camera_preset_fov_deg = 30.0f;
     std::vector<std::shared_ptr<const Light>> lights;  // includes the environment, if any
     bool has_lights_key = false;  // "lights" given; else the glTF file's punctual lights are used
     std::optional<Params> materials;  // material name -> params; created with the scene
+    // "object": {"material": {...}}: the surface of the held object a trace carries (any
+    // material of the registry; default kDefaultObjectMaterial, a wooden diffuse).
+    std::optional<Params> object_material;
     RenderSettings render;
     std::string output;       // "output": image path relative to the working directory; "": derived
                               // from the job file's name by the CLI (job.json -> job.exr)

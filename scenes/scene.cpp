@@ -15,7 +15,8 @@ GltfAsset load_scene_asset(const Job& job) {
 }
 
 std::vector<std::unique_ptr<Material>> create_scene_materials(const Job& job,
-                                                              const GltfAsset& asset) {
+                                                              const GltfAsset& asset,
+                                                              bool held_object) {
     std::vector<std::unique_ptr<Material>> out;
     std::set<std::string> names;
     auto params_for = [&](const std::string& name) -> std::optional<Params> {
@@ -55,6 +56,17 @@ std::vector<std::unique_ptr<Material>> create_scene_materials(const Job& job,
         }
         job.materials->check_unused();
     }
+    if (held_object) {
+        ctx.gltf = nullptr;
+        if (job.object_material) {
+            out.push_back(create_material(*job.object_material, ctx));
+        } else {
+            nlohmann::json wood = nlohmann::json::parse(kDefaultObjectMaterial);
+            auto src = std::make_shared<JsonSource>(
+                JsonSource{"<built-in object material>", wood.dump(), ""});
+            out.push_back(create_material(Params(&wood, src, "object.material"), ctx));
+        }
+    }
     return out;
 }
 
@@ -67,7 +79,8 @@ static CameraParams auto_camera(Vec3 center, float radius) {
     return c;
 }
 
-Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose) {
+Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
+                  const std::optional<HeldObject>& object) {
     Scene scene;
     ControlMesh control = skin_mesh(asset, pose);
     std::optional<SubdivisionScheme> scheme;
@@ -77,8 +90,12 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose) {
     int default_material = int(asset.materials.size());
     for (int& id : mesh.material_ids)
         if (id < 0 || id >= default_material) id = default_material;
+    if (object) {
+        scene.object_material = default_material + 1;
+        append_mesh(mesh, object_mesh(*object, scene.object_material));
+    }
     scene.geometry = std::make_unique<EmbreeScene>(std::move(mesh));
-    scene.materials = create_scene_materials(job, asset);
+    scene.materials = create_scene_materials(job, asset, object.has_value());
 
     Vec3 lo = scene.geometry->bounds_min(), hi = scene.geometry->bounds_max();
     scene.center = (lo + hi) * 0.5f;
@@ -88,6 +105,11 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose) {
     CameraParams cp;
     if (job.camera) {
         cp = *job.camera;
+    } else if (job.camera_preset) {
+        std::vector<HeldObject> objects;
+        if (object) objects.push_back(*object);
+        cp = grasp_camera(*job.camera_preset, grasp_points(asset, {pose}, objects), rs.width,
+                          rs.height, job.camera_preset_fov_deg);
     } else if (asset.camera) {
         cp.from = asset.camera->from;
         cp.at = asset.camera->at;

@@ -11,6 +11,7 @@
 #include "core/gltf.h"
 #include "core/light.h"
 #include "core/skinning.h"
+#include "scenes/held_object.h"
 #include "scenes/job.h"
 
 namespace blanch {
@@ -37,11 +38,19 @@ struct Scene {
 
 /// Loads the job's glTF asset (once; poses re-skin it).
 GltfAsset load_scene_asset(const Job& job);
+/// The held object's material when the job names none: a wooden-looking diffuse.
+constexpr const char* kDefaultObjectMaterial =
+    R"({"type": "diffuse", "albedo": [0.55, 0.36, 0.2]})";
+
 /// The job's materials for the asset at the job's forces (one per glTF material, then the
-/// default), as build_scene creates them: for frames where only the forces change.
+/// default, then with `held_object` the object's), as build_scene creates them: for frames
+/// where only the forces change.
 std::vector<std::unique_ptr<Material>> create_scene_materials(const Job& job,
-                                                              const GltfAsset& asset);
-/// Skins to `pose`, refines, builds the BVH, creates materials and lights.
-Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose = {});
+                                                              const GltfAsset& asset,
+                                                              bool held_object = false);
+/// Skins to `pose`, refines, adds the held object (its triangles, its material last, named by
+/// Scene::object_material), builds the BVH, creates materials and lights.
+Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose = {},
+                  const std::optional<HeldObject>& object = std::nullopt);
 
 }  // namespace blanch

@@ -65,6 +65,18 @@ std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
             held[j][i] = q;
         }
     }
+    // The object's pose at every record, held from the last record that gave it (before the
+    // first, that first one's).
+    std::vector<std::optional<ObjectPose>> object(rec.size());
+    {
+        std::optional<ObjectPose> last;
+        for (const TraceRecord& r : rec)
+            if (r.object_pose && !last) last = r.object_pose;
+        for (size_t i = 0; i < rec.size(); ++i) {
+            if (rec[i].object_pose) last = rec[i].object_pose;
+            object[i] = last;
+        }
+    }
     const int count = trace_frame_count(trace, fps, max_frames);
     const double t0 = rec.front().time_s;
     std::vector<TraceFrame> frames(size_t(std::max(count, 0)));
@@ -88,6 +100,10 @@ std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
             // A held joint stays bit-identical, so the frame's pose compares equal.
             f.pose[joints[j]] = u == 0 || same ? qa : slerp(qa, qb, float(u));
         }
+        if (object[a])
+            f.object_pose = u == 0 || *object[a] == *object[b]
+                                ? *object[a]
+                                : interpolate(*object[a], *object[b], float(u));
     }
     return frames;
 }

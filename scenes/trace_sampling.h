@@ -3,8 +3,11 @@
 // the filtered forces (viscosity_filter.h) interpolated linearly on the log's own timeline,
 // so the filter sees every record whatever the frame rate; poses are slerped per joint
 // between the two records around t_k. A joint that a record does not name holds its value
-// from the latest earlier record that did, or its rest rotation before any record named it.
+// from the latest earlier record that did, or its rest rotation before any record named it;
+// the held object's pose (records' "object_pose") is interpolated and held the same way, and
+// before the first record that gives it, that record's pose is used.
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "core/skinning.h"
@@ -14,11 +17,12 @@
 namespace blanch {
 
 struct TraceFrame {
-    int number = 1;           // 1-based frame number (file frame_0001 is t0)
-    double time_s = 0;        // t0 + (number - 1) / fps
-    FingerForces forces_n{};  // filtered (or raw with the filter off), interpolated
-    FingerForces raw_n{};     // the raw forces, interpolated the same way (for plots)
-    Pose pose;                // every joint the trace names; empty if it names none
+    int number = 1;                         // 1-based frame number (file frame_0001 is t0)
+    double time_s = 0;                      // t0 + (number - 1) / fps
+    FingerForces forces_n{};                // filtered (or raw with the filter off), interpolated
+    FingerForces raw_n{};                   // the raw forces, interpolated the same way (for plots)
+    Pose pose;                              // every joint the trace names; empty if it names none
+    std::optional<ObjectPose> object_pose;  // the held object (lerp + slerp), held like a joint
 };
 
 /// Frames one sequence may have unless the user allows more (`--max-frames`): 100000 is

@@ -29,11 +29,27 @@ std::string trace_line(const SimSample& s) {
              num(q.y, "%.7f") + ", " + num(q.z, "%.7f") + ", " + num(q.w, "%.7f") + "]";
         first = false;
     }
+    l += "}, \"object_pose\": {\"position_m\": [" + num(s.object_m.x, "%.7f") + ", " +
+         num(s.object_m.y, "%.7f") + ", " + num(s.object_m.z, "%.7f") + "], \"rotation\": [";
+    const Quat& q = s.object_rotation;
+    l += num(q.x, "%.7f") + ", " + num(q.y, "%.7f") + ", " + num(q.z, "%.7f") + ", " +
+         num(q.w, "%.7f") + "]}";
+    return l + "}";
+}
+
+std::string object_header_line(const ObjectShape& o) {
+    std::string l = "{\"object\": {\"shape\": \"" + std::string(shape_name(o.type)) + "\"";
+    if (o.type == ObjectShape::Type::Box)
+        l += ", \"size_mm\": [" + num(o.size_mm.x, "%.4g") + ", " + num(o.size_mm.y, "%.4g") +
+             ", " + num(o.size_mm.z, "%.4g") + "]";
+    else
+        l += ", \"radius_mm\": " + num(o.radius_mm, "%.4g");
+    if (o.type == ObjectShape::Type::Cylinder) l += ", \"height_mm\": " + num(o.height_mm, "%.4g");
     return l + "}}";
 }
 
 std::string trace_text(const SimResult& r) {
-    std::string t;
+    std::string t = object_header_line(r.object) + "\n";
     for (const SimSample& s : r.samples) t += trace_line(s) + "\n";
     return t;
 }

@@ -1,6 +1,8 @@
 // The simulation log in the JSON Lines force-trace format (DESIGN.md "Contracts"; read by
 // scenes/force_trace.h): one record per line, {"t": s, "forces": {finger: N}, "joints":
-// {webxr-joint-name: [x, y, z, w]}}. Fixed number formatting, joints in name order, so the
+// {webxr-joint-name: [x, y, z, w]}, "object_pose": {"position_m": [x, y, z], "rotation":
+// [x, y, z, w]}}, after a header line {"object": {"shape": ..., sizes in mm}} that names the
+// held object (docs/traces.md). Fixed number formatting, joints in name order, so the
 // same run gives the same bytes. Written atomically.
 #pragma once
 #include <string>
@@ -11,7 +13,9 @@ namespace blanch::sim {
 
 /// One record's line (without the newline).
 std::string trace_line(const SimSample& s);
-/// All records, newline-terminated.
+/// The header line naming the held object (without the newline).
+std::string object_header_line(const ObjectShape& object);
+/// The header, then all records, newline-terminated.
 std::string trace_text(const SimResult& r);
 void write_trace(const std::string& path, const SimResult& r);
 

@@ -46,6 +46,19 @@ void apply_spring(const SpringSpec& s, const World& w, int body, Vec3 start_m, d
 
 }  // namespace
 
+ObjectShape object_shape(const ObjectSpec& o) {
+    ObjectShape s;
+    if (o.type == ObjectSpec::Type::Box) {
+        s.type = ObjectShape::Type::Box;
+        s.size_mm = Vec3(float(o.size_m[0]), float(o.size_m[1]), float(o.size_m[2])) * 1000.0f;
+    } else {
+        s.type = ObjectShape::Type::Cylinder;
+        s.radius_mm = float(500 * o.size_m[0]);
+        s.height_mm = float(1000 * o.size_m[1]);
+    }
+    return s;
+}
+
 SimSchedule simulation_schedule(const Scenario& sc, long max_steps) {
     if (!(sc.duration_s > 0) || !(sc.rate_hz > 0) || !(sc.timestep_s > 0) ||
         !std::isfinite(sc.duration_s) || !std::isfinite(sc.rate_hz) ||
@@ -102,6 +115,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
     SimResult r;
     for (const Hinge& h : hand.hinges) r.hinge_names.push_back(h.name);
     r.reference_rad = ref;
+    r.object = object_shape(sc.object);
     r.object_start_m = start;
     r.gravity_dir = frame.down;
     if (sc.spring) r.spring_s = std::make_pair(sc.spring->start_s, sc.spring->end_s);
@@ -166,6 +180,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
         s.hinge_rad = hinge;
         s.object_m = Vec3(float(d->xpos[3 * object_body]), float(d->xpos[3 * object_body + 1]),
                           float(d->xpos[3 * object_body + 2]));
+        s.object_rotation = from_mj(d->xquat + 4 * object_body).normalized();
         r.samples.push_back(std::move(s));
     }
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,6 +12,7 @@
 #include "core/gltf.h"
 #include "core/skinning.h"
 #include "scenes/fingers.h"
+#include "scenes/held_object.h"
 #include "sim/hand_model.h"
 #include "sim/scenario.h"
 
@@ -38,21 +39,26 @@ struct SimSample {
     double t_s = 0;
     double grip_n = 0;
     FingerForces forces_n{};
-    Pose pose;                      // every joint of the asset (local rotations)
-    std::vector<double> hinge_rad;  // HandModel::hinges order
-    Vec3 object_m;                  // object centre
+    Pose pose;                            // every joint of the asset (local rotations)
+    std::vector<double> hinge_rad;        // HandModel::hinges order
+    Vec3 object_m;                        // object centre
+    Quat object_rotation;                 // object orientation (local to world)
 };
 
 struct SimResult {
     std::vector<SimSample> samples;
     std::vector<std::string> hinge_names;
     std::vector<double> reference_rad;  // the reference grasp
+    ObjectShape object;                 // the held object's shape (the log's header record)
     Vec3 object_start_m;
     Vec3 gravity_dir;                                   // unit
     std::optional<std::pair<double, double>> spring_s;  // when the spring pulls (s), if any
     double wall_s = 0;                                  // wall time of the stepping loop
     long steps = 0;
 };
+
+/// The log's description of the scenario's object (millimetres; MuJoCo's shapes).
+ObjectShape object_shape(const ObjectSpec& object);
 
 /// Runs `scenario` (duration, rate and seed as in the scenario) on the hand `asset`.
 /// Deterministic for a given scenario and seed. Throws std::runtime_error if MuJoCo fails.

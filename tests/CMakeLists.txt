@@ -19,7 +19,7 @@ endforeach()
 if(TARGET blanch_sim)
   file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
   add_executable(test_sim ${SIM_TESTS})
-  target_link_libraries(test_sim PRIVATE blanch_sim GTest::gtest_main)
+  target_link_libraries(test_sim PRIVATE blanch_sim blanch_renders GTest::gtest_main)
   target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_sim PRIVATE
     BLANCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLANCH_BINARY="$<TARGET_FILE:blanch>")

@@ -1,0 +1,48 @@
+// Camera presets for grasps (issue 14; the paper's Figure 13 shows the pressed fingertips with
+// their nails toward the camera): a view framed on the fingertips of every pose of a sequence
+// and the held object, computed from the skeleton's tip joints, so a job need not know where a
+// simulation put the hand. "grasp-nails" looks at the distal phalanges' backs from beyond the
+// fingertips; "grasp-side" looks along the row of fingertips from the index side, the thumb
+// and the fingers pinching the object in profile. The distance is the smallest that keeps
+// every framed point inside a margin of the image.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/gltf.h"
+#include "core/skinning.h"
+#include "scenes/held_object.h"
+
+namespace blanch {
+
+enum class CameraPreset { GraspNails, GraspSide };
+
+/// "grasp-nails" / "grasp-side", or none for another name.
+std::optional<CameraPreset> camera_preset_from_name(const std::string& name);
+const char* camera_preset_name(CameraPreset p);
+
+/// Fraction of the half-width and half-height of the image the framed points may use.
+constexpr float kPresetMargin = 0.85f;
+
+/// What a preset frames: per pose, the five fingertip positions (the asset's "*-tip" joints,
+/// else the distal phalanges), the distal phalanges' back (+Y of the WebXR joint: the nail
+/// side) and bone directions; and the held object's box corners.
+struct GraspPoints {
+    std::vector<Vec3> tips, nails, bones, object;
+};
+
+GraspPoints grasp_points(const GltfAsset& asset, const std::vector<Pose>& poses,
+                         const std::vector<HeldObject>& objects);
+
+/// The preset's camera for an image of `width` x `height` with vertical field of view
+/// `fov_deg`. Throws std::invalid_argument if `points` has no fingertip.
+CameraParams grasp_camera(CameraPreset preset, const GraspPoints& points, int width, int height,
+                          float fov_deg = 30.0f);
+
+/// Where `p` lands on the film of `camera` (pixels, (0, 0) top-left), and whether it lies in
+/// front of the camera: the inverse of Camera::generate_ray for a pinhole.
+std::optional<Vec2> project_to_film(const CameraParams& camera, int width, int height, Vec3 p);
+
+}  // namespace blanch

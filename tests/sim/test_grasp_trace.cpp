@@ -1,0 +1,156 @@
+// Issue 14, Part A: the simulated grasp, rendered. The log round-trips the held object's shape
+// and pose; a rendered trace frame shows the object where the simulation put it (its centre
+// projected by the frame's camera lands among object-ID pixels); the grip controller tracks
+// each pressing digit's target on the plateau (drop-test box at constant grip, and the
+// grip-ramp scenario, whose peaks come with the ramp, not the release).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/image.h"
+#include "renders/trace_render.h"
+#include "scenes/camera_preset.h"
+#include "scenes/force_trace.h"
+#include "scenes/scene.h"
+#include "sim/log_writer.h"
+#include "sim/scenario.h"
+#include "sim/simulate.h"
+
+namespace blanch::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const GltfAsset& hand_asset() {
+    static const GltfAsset a =
+        load_gltf(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb");
+    return a;
+}
+
+Scenario scenario(const std::string& name) {
+    return load_scenario(std::string(BLANCH_SOURCE_DIR) + "/scenes/scenarios/" + name);
+}
+
+fs::path scratch(const std::string& name) {
+    fs::path d =
+        fs::temp_directory_path() / ("blanch_grasp_test_" + std::to_string(::getpid())) / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+}  // namespace
+
+TEST(SimLog, RoundTripsTheObjectsShapeAndPose) {
+    for (const char* name : {"grip-ramp.json", "cylinder-grip.json"}) {
+        Scenario s = scenario(name);
+        s.duration_s = 0.3;
+        SimResult r = simulate(s, hand_asset());
+        ForceTrace t = parse_trace(trace_text(r), "sim.jsonl", joint_names(hand_asset()));
+        ASSERT_TRUE(t.object.has_value()) << name;
+        EXPECT_TRUE(*t.object == object_shape(s.object)) << name;
+        if (s.object.type == ObjectSpec::Type::Box) {
+            EXPECT_EQ(t.object->type, ObjectShape::Type::Box);
+            EXPECT_NEAR(t.object->size_mm.x, 1000 * s.object.size_m[0], 1e-3);
+            EXPECT_NEAR(t.object->size_mm.z, 1000 * s.object.size_m[2], 1e-3);
+        } else {
+            EXPECT_EQ(t.object->type, ObjectShape::Type::Cylinder);
+            EXPECT_NEAR(t.object->radius_mm, 500 * s.object.size_m[0], 1e-3);
+            EXPECT_NEAR(t.object->height_mm, 1000 * s.object.size_m[1], 1e-3);
+        }
+        ASSERT_EQ(t.records.size(), r.samples.size());
+        for (size_t i = 0; i < r.samples.size(); ++i) {
+            ASSERT_TRUE(t.records[i].object_pose.has_value()) << i;
+            const ObjectPose& p = *t.records[i].object_pose;
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(p.position_m[k], r.samples[i].object_m[k], 1e-6) << i;
+            // The same rotation (q and -q are one): |dot| = 1.
+            EXPECT_NEAR(std::abs(dot(p.rotation, r.samples[i].object_rotation)), 1.0, 1e-6) << i;
+        }
+        // The object is where the simulation placed it: its start position, not the origin.
+        EXPECT_NEAR(t.records.front().object_pose->position_m.x, r.object_start_m.x, 1e-3);
+    }
+}
+
+TEST(SimGrasp, RenderedFrameShowsTheObjectWhereTheSimulationPutIt) {
+    Scenario s = scenario("grip-ramp.json");
+    s.duration_s = 0.2;
+    SimResult r = simulate(s, hand_asset());
+    fs::path dir = scratch("object");
+    fs::path log = dir / "grip.jsonl";
+    write_trace(log.string(), r);
+
+    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
+    job.camera.reset();  // the grasp preset frames it
+    job.render.width = 64;
+    job.render.height = 48;
+    job.render.spp = 1;
+    job.subdivision_level = 1;
+    TraceRenderOptions o;
+    o.log_path = log.string();
+    o.dir = (dir / "frames").string();
+    o.fps = 10;
+    o.render.quiet = true;
+    std::ostringstream quiet;
+    TraceRenderResult res = render_trace(job, o, quiet);
+    ASSERT_TRUE(res.camera.has_value());
+    ASSERT_FALSE(res.frames.empty());
+    for (const TraceFrame& f : {res.frames.front(), res.frames.back()}) {
+        Image img = read_image((fs::path(o.dir) / (frame_stem(f.number) + ".exr")).string());
+        auto it = std::find(img.channel_names.begin(), img.channel_names.end(), "id");
+        ASSERT_NE(it, img.channel_names.end());
+        const int id = int(it - img.channel_names.begin());
+        ASSERT_TRUE(f.object_pose.has_value());
+        auto c = project_to_film(*res.camera, img.width, img.height, f.object_pose->position_m);
+        ASSERT_TRUE(c.has_value());
+        // The object's pixels: some, and centred near the projected centre (the fingers cover
+        // part of it, so their centroid, not the centre pixel itself, is what must agree).
+        double sx = 0, sy = 0, n = 0, hand = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                float v = img.at(x, y, id);
+                if (v == float(kIdObject)) sx += x + 0.5, sy += y + 0.5, ++n;
+                if (v == float(kIdHand)) ++hand;
+            }
+        ASSERT_GT(n, 50) << "frame " << f.number << ": no object in view";
+        EXPECT_GT(hand, 50) << "frame " << f.number;
+        // Half the object's smallest projected size: 3 cm at the camera's distance.
+        const float d = length(res.camera->from - f.object_pose->position_m);
+        const float px_per_m = img.height / (2 * d * std::tan(0.5f * 30 * kPi / 180));
+        const double tolerance = 0.5 * 0.03 * px_per_m;
+        EXPECT_NEAR(sx / n, c->x, tolerance) << "frame " << f.number;
+        EXPECT_NEAR(sy / n, c->y, tolerance) << "frame " << f.number;
+        // And an object pixel within a few pixels of the projected centre.
+        bool near = false;
+        for (int y = int(c->y) - 3; y <= int(c->y) + 3; ++y)
+            for (int x = int(c->x) - 3; x <= int(c->x) + 3; ++x)
+                if (x >= 0 && y >= 0 && x < img.width && y < img.height &&
+                    img.at(x, y, id) == float(kIdObject))
+                    near = true;
+        EXPECT_TRUE(near) << "frame " << f.number << ": centre " << c->x << "," << c->y;
+    }
+    // A CSV trace without an object renders as before: no object pixels.
+    fs::path csv = dir / "plain.csv";
+    { std::ofstream(csv) << "time_s,index\n0,1\n0.1,2\n"; }
+    Job plain = default_job(BLANCH_SOURCE_DIR "/scenes");
+    plain.render = job.render;
+    plain.subdivision_level = 1;
+    o.log_path = csv.string();
+    o.dir = (dir / "plain").string();
+    TraceRenderResult pr = render_trace(plain, o, quiet);
+    EXPECT_FALSE(pr.camera.has_value());
+    Image img = read_image((fs::path(o.dir) / "frame_0001.exr").string());
+    const int id = int(std::find(img.channel_names.begin(), img.channel_names.end(), "id") -
+                       img.channel_names.begin());
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) ASSERT_NE(img.at(x, y, id), float(kIdObject));
+    fs::remove_all(dir);
+}
+
+}  // namespace blanch::sim
