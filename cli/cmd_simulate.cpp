@@ -85,6 +85,9 @@ int cmd_simulate(const Args& args) {
             "peak forces (N): thumb %.2f index %.2f middle %.2f ring %.2f pinky %.2f; object "
             "dropped %.1f mm\n",
             peak[0], peak[1], peak[2], peak[3], peak[4], 1000 * sim::object_drop_m(r));
+        std::printf(
+            "targets: grip x share, thumb %.2f index %.2f middle %.2f ring %.2f pinky %.2f\n",
+            r.shares[0], r.shares[1], r.shares[2], r.shares[3], r.shares[4]);
     }
     return 0;
 #endif

@@ -1,6 +1,8 @@
 // PD + Jacobian-transpose grip controller; see grip_controller.h.
 #include "sim/grip_controller.h"
 
+#include <algorithm>
+
 namespace blanch::sim {
 
 namespace {
@@ -19,8 +21,12 @@ Vec3 to_world(const mjData* d, int body, Vec3 local, bool point) {
 }  // namespace
 
 GripController::GripController(const HandModel& hand, const World& world,
-                               std::vector<double> reference)
-    : hand_(hand), reference_(std::move(reference)) {
+                               std::vector<double> reference, const std::array<double, 5>& shares,
+                               double force_gain_per_s)
+    : hand_(hand),
+      reference_(std::move(reference)),
+      shares_(shares),
+      gain_per_s_(force_gain_per_s) {
     for (const Hinge& h : hand.hinges) {
         int j = world.id(mjOBJ_JOINT, h.name);
         qpos_adr_.push_back(world.m()->jnt_qposadr[j]);
@@ -72,8 +78,7 @@ std::vector<double> GripController::grip_torques(const World& world, double grip
     if (grip_n == 0) return tau;
     std::vector<mjtNum> jacp(3 * size_t(m->nv));
     for (int f = 0; f < 5; ++f) {
-        Vec3 p = force_point(world, f),
-             n = force_direction(world, f) * float(grip_n * kGripShare[f]);
+        Vec3 p = force_point(world, f), n = force_direction(world, f) * float(command_n(f, grip_n));
         mjtNum point[3] = {p.x, p.y, p.z};
         mj_jac(m, d, jacp.data(), nullptr, point, tip_body_[f]);
         for (size_t h = 0; h < hand_.hinges.size(); ++h) {
@@ -82,6 +87,37 @@ std::vector<double> GripController::grip_torques(const World& world, double grip
         }
     }
     return tau;
+}
+
+FingerForces GripController::measured_forces(const World& world) const {
+    FingerForces out{};
+    const mjData* d = world.d();
+    for (int c = 0; c < d->ncon; ++c) {
+        const mjContact& con = d->contact[c];
+        for (int f = 0; f < 5; ++f)
+            if ((con.geom1 == tip_geom_[f] && con.geom2 == object_geom_) ||
+                (con.geom2 == tip_geom_[f] && con.geom1 == object_geom_)) {
+                mjtNum fr[6];
+                mj_contactForce(world.m(), d, c, fr);
+                out[size_t(f)] += std::max(0.0, double(fr[0]));
+            }
+    }
+    return out;
+}
+
+void GripController::track(const FingerForces& measured, double grip_n, double dt_s) {
+    for (size_t f = 1; f < 5; ++f) {  // the fingers; the thumb balances them (header)
+        const double target = grip_n * shares_[f];
+        if (measured[f] <= 0 || target <= 0) continue;  // not touching: no wind-up
+        double& c = correction_n_[f];
+        c += gain_per_s_ * dt_s * (target - measured[f]);
+        c = std::clamp(c, -target, 2 * target + 1.0);
+    }
+}
+
+double GripController::command_n(int f, double grip_n) const {
+    if (grip_n == 0) return 0;
+    return std::max(0.0, grip_n * shares_[size_t(f)] + correction_n_[size_t(f)]);
 }
 
 std::vector<double> GripController::shifted_reference(const World& world, double grip_n) const {

@@ -6,21 +6,42 @@
 // (Figure 13). Stiffness and damping come from the drop test (Pollard and Zordan 2005; see
 // docs/simulation.md). Damping is MuJoCo's joint damping (implicit in its Euler step); the
 // controller writes the stiffness and grip torques to qfrc_applied.
+// Force tracking (issue 14): the PD term resists the pressing digit, so the contact force
+// falls short of f; an integral term per finger adds c_i, dc_i/dt = k (target_i - measured_i)
+// while the finger touches the object, so each pressing fingertip's normal force settles on
+// its target g * share_i. The thumb has no integral term: it balances the fingers through the
+// object (with all five force-controlled nothing holds the object's position along the grip
+// and it creeps). Shares are the scenario's (a digit that cannot reach the object gets 0 and
+// the others take its part, which the scenario states); gain 0 is the PD controller alone.
 #pragma once
 #include <array>
 #include <vector>
 
+#include "scenes/fingers.h"
 #include "sim/hand_model.h"
 #include "sim/mujoco_world.h"
 
 namespace blanch::sim {
 
-/// Share of the grip g per digit (thumb .. pinky): the thumb opposes the four fingers.
-constexpr std::array<double, 5> kGripShare = {1.0, 0.35, 0.30, 0.20, 0.15};
-
 class GripController {
   public:
-    GripController(const HandModel& hand, const World& world, std::vector<double> reference_rad);
+    GripController(const HandModel& hand, const World& world, std::vector<double> reference_rad,
+                   const std::array<double, 5>& shares = kGripShare,
+                   double force_gain_per_s = kForceGainPerS);
+
+    /// Integral gain k of the force tracking (1/s): a 1 N shortfall adds 1 N to the command in
+    /// 1/k seconds.
+    static constexpr double kForceGainPerS = 20.0;
+
+    /// The normal force each digit's distal capsule receives from the object (N), from the
+    /// solved contacts (call after mj_step2, when d->contact and efc_force agree).
+    FingerForces measured_forces(const World& world) const;
+    /// One step of the integral term: digits in contact move their correction by
+    /// k dt (g share - measured), clamped to [-g share, 2 g share + 1 N].
+    void track(const FingerForces& measured, double grip_n, double dt_s);
+    /// The commanded normal force of digit f at grip g: g share_f + its correction.
+    double command_n(int finger, double grip_n) const;
+    const std::array<double, 5>& shares() const { return shares_; }
 
     /// Joint torques (per hinge, N m) J^T f of the desired fingertip forces for grip `grip_n`,
     /// at the current state (mj_kinematics / mj_forward must have run).
@@ -42,6 +63,9 @@ class GripController {
   private:
     const HandModel& hand_;
     std::vector<double> reference_;
+    std::array<double, 5> shares_;
+    double gain_per_s_;
+    std::array<double, 5> correction_n_{};
     std::vector<int> qpos_adr_, dof_adr_;
     std::array<int, 5> tip_body_{}, tip_geom_{};
     int object_geom_ = -1;

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "scenes/fingers.h"
 
 namespace blanch::sim {
 
@@ -105,7 +106,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     s.path = path;
     r.keys(j, "",
            {"object", "grip", "spring", "duration_s", "rate_hz", "timestep_s", "gravity_m_s2",
-            "seed", "jitter_m", "description"});
+            "seed", "jitter_m", "description", "shares", "force_tracking"});
     if (j.contains("description") && !j["description"].is_string())
         r.fail("'description' must be a string");
     if (j.contains("object")) {
@@ -171,6 +172,22 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
             }
         }
         if (s.grip.front().second < 0) r.fail("'grip' must be >= 0");
+    }
+    if (j.contains("shares")) {
+        const json& sh = j["shares"];
+        if (!sh.is_object()) r.fail("'shares' must be an object {finger: share of the grip}");
+        s.shares = {0, 0, 0, 0, 0};
+        for (auto it = sh.begin(); it != sh.end(); ++it) {
+            int f = finger_index(it.key());
+            if (f < 0)
+                r.fail("unknown finger '" + it.key() +
+                       "' in 'shares' (expected thumb, index, middle, ring, pinky)");
+            s.shares[size_t(f)] = r.in_range(it.value(), "shares." + it.key(), 0, 10);
+        }
+    }
+    if (j.contains("force_tracking")) {
+        if (!j["force_tracking"].is_boolean()) r.fail("'force_tracking' must be true or false");
+        s.force_tracking = j["force_tracking"].get<bool>();
     }
     if (j.contains("spring")) {
         const json& sp = j["spring"];

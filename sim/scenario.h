@@ -36,12 +36,21 @@ struct SpringSpec {
     Vec3 pull_m{0, 0, 0};          // anchor travel, world axes
 };
 
+/// Default share of the grip g per digit (thumb .. pinky): the thumb opposes the four fingers.
+constexpr std::array<double, 5> kGripShare = {1.0, 0.35, 0.30, 0.20, 0.15};
+
 struct Scenario {
     std::string path;  // for messages
     ObjectSpec object;
     // Grip strength keys (time s, grip N: desired normal force of the thumb; the fingers
     // share it), linearly interpolated, held constant outside.
     std::vector<std::pair<double, double>> grip = {{0.0, 2.0}};
+    // Each digit's target normal force is grip * share ("shares": {finger: share}; a finger the
+    // object does not reach is given 0 and the others take its part).
+    std::array<double, 5> shares = kGripShare;
+    // "force_tracking": the fingers' integral force terms (grip_controller.h) are on, so each
+    // pressing finger's normal force settles on grip * share; off, the PD controller alone.
+    bool force_tracking = false;
     std::optional<SpringSpec> spring;
     double duration_s = 5.0;
     double rate_hz = 100.0;

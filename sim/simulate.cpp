@@ -109,21 +109,22 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
     mj_resetData(w.m(), w.d());
     set_hand_qpos(hand, w, ref);
     mj_forward(w.m(), w.d());
-    GripController ctl(hand, w, ref);
+    GripController ctl(hand, w, ref, sc.shares,
+                       sc.force_tracking ? GripController::kForceGainPerS : 0.0);
+    ContactProbe probe(hand, w);
     PoseMapper mapper(asset, hand.moving_bodies);
 
     SimResult r;
     for (const Hinge& h : hand.hinges) r.hinge_names.push_back(h.name);
     r.reference_rad = ref;
     r.object = object_shape(sc.object);
+    r.shares = sc.shares;
     r.object_start_m = start;
     r.gravity_dir = frame.down;
     if (sc.spring) r.spring_s = std::make_pair(sc.spring->start_s, sc.spring->end_s);
     const mjModel* m = w.m();
     mjData* d = w.d();
     const int object_body = w.id(mjOBJ_BODY, "object");
-    std::array<int, 5> tip_geom;
-    for (int f = 0; f < 5; ++f) tip_geom[f] = w.id(mjOBJ_GEOM, hand.tips[f].geom);
     std::vector<int> moving_body, parent_body;
     for (const std::string& b : hand.moving_bodies) {
         moving_body.push_back(w.id(mjOBJ_BODY, b));
@@ -157,20 +158,15 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
         if (log)
             for (size_t h = 0; h < hinge.size(); ++h) hinge[h] = d->qpos[ctl.qpos_address(h)];
         mj_step2(m, d);
+        const FingerForces measured = ctl.measured_forces(w);
+        ctl.track(measured, grip, dt);
         if (!log) continue;
         SimSample s;
         // k / rate exactly on the grid (1.0 at 300 Hz, not 300 * (1/300) rounded).
         s.t_s = step % log_every == 0 ? double(step / log_every) / sc.rate_hz : t;
         s.grip_n = grip;
-        for (int c = 0; c < d->ncon; ++c) {
-            const mjContact& con = d->contact[c];
-            for (int f = 0; f < 5; ++f)
-                if (con.geom1 == tip_geom[f] || con.geom2 == tip_geom[f]) {
-                    mjtNum fr[6];
-                    mj_contactForce(m, d, c, fr);
-                    s.forces_n[f] += std::max(0.0, double(fr[0]));
-                }
-        }
+        s.forces_n = measured;
+        s.contact = probe.measure(w);
         std::vector<Quat> rel;
         for (size_t b = 0; b < moving_body.size(); ++b)
             rel.push_back((from_mj(d->xquat + 4 * parent_body[b]).conjugate() *

@@ -13,6 +13,7 @@
 #include "core/skinning.h"
 #include "scenes/fingers.h"
 #include "scenes/held_object.h"
+#include "sim/contact_state.h"
 #include "sim/hand_model.h"
 #include "sim/scenario.h"
 
@@ -43,6 +44,7 @@ struct SimSample {
     std::vector<double> hinge_rad;        // HandModel::hinges order
     Vec3 object_m;                        // object centre
     Quat object_rotation;                 // object orientation (local to world)
+    std::array<DigitContact, 5> contact;  // per distal phalanx: CoP, spread, DIP (contact_state.h)
 };
 
 struct SimResult {
@@ -50,6 +52,7 @@ struct SimResult {
     std::vector<std::string> hinge_names;
     std::vector<double> reference_rad;  // the reference grasp
     ObjectShape object;                 // the held object's shape (the log's header record)
+    std::array<double, 5> shares{};     // each digit's target is grip * share
     Vec3 object_start_m;
     Vec3 gravity_dir;                                   // unit
     std::optional<std::pair<double, double>> spring_s;  // when the spring pulls (s), if any

@@ -153,4 +153,64 @@ TEST(SimGrasp, RenderedFrameShowsTheObjectWhereTheSimulationPutIt) {
     fs::remove_all(dir);
 }
 
+namespace {
+
+// Mean force per digit over [t0, t1].
+FingerForces mean_over(const SimResult& r, double t0, double t1) {
+    FingerForces m{};
+    int n = 0;
+    for (const SimSample& s : r.samples)
+        if (s.t_s >= t0 && s.t_s <= t1) {
+            for (int f = 0; f < 5; ++f) m[size_t(f)] += s.forces_n[size_t(f)];
+            ++n;
+        }
+    for (double& v : m) v /= std::max(n, 1);
+    return m;
+}
+
+}  // namespace
+
+TEST(SimGrip, DropTestPlateauTracksEveryPressingDigitWithinTenPercent) {
+    Scenario base = scenario("grip-ramp.json");
+    // The block scenario says which digits press: the pinky does not reach the 6 cm block
+    // (docs/simulation.md), so its share is 0 and the other fingers take it.
+    EXPECT_EQ(base.shares[4], 0.0) << "the pinky touches the block, or the scenario says not";
+    for (double g : {2.0, 7.0}) {
+        Scenario s = base;
+        s.grip = {{0.0, g}};
+        s.duration_s = 2.0;
+        SimResult r = simulate(s, hand_asset());
+        // Held: within 5 mm at the nominal grip (the drop test's limit), within 1 cm for the
+        // 7 N step from rest (measured 3.4 and 5.2 mm).
+        ASSERT_LT(object_drop_m(r), g == 2.0 ? 0.005 : 0.01) << "dropped at " << g << " N";
+        FingerForces f = mean_over(r, 1.5, 2.0);
+        for (size_t d = 0; d < 5; ++d) {
+            const double target = g * s.shares[d];
+            std::printf("grip %.1f N, %s: %.3f N (target %.3f N)\n", g, kFingerNames[d], f[d],
+                        target);
+            if (target == 0) continue;
+            EXPECT_NEAR(f[d], target, 0.1 * target) << kFingerNames[d] << " at grip " << g;
+        }
+    }
+}
+
+TEST(SimGrip, GripRampPeaksComeWithTheRampAndThePlateauTracks) {
+    Scenario s = scenario("grip-ramp.json");  // 2 N, up to 7 N by 4 s, held to 6 s, back by 9 s
+    SimResult r = simulate(s, hand_asset());
+    FingerForces plateau = mean_over(r, 4.5, 6.0);
+    for (size_t d = 0; d < 5; ++d) {
+        const double target = 7.0 * s.shares[d];
+        if (target == 0) continue;
+        EXPECT_NEAR(plateau[d], target, 0.1 * target) << kFingerNames[d];
+        double peak = -1, peak_t = 0;
+        for (const SimSample& x : r.samples)
+            if (x.forces_n[d] > peak) peak = x.forces_n[d], peak_t = x.t_s;
+        std::printf("%s: plateau %.2f N (target %.2f), peak %.2f N at %.2f s\n", kFingerNames[d],
+                    plateau[d], target, peak, peak_t);
+        EXPECT_GE(peak_t, 3.5) << kFingerNames[d] << " peaks before the ramp's top";
+        EXPECT_LE(peak_t, 6.3) << kFingerNames[d] << " peaks during the release";
+    }
+    EXPECT_LT(object_drop_m(r), 0.005);
+}
+
 }  // namespace blanch::sim

@@ -1,0 +1,90 @@
+// Per-phalanx contact state from MuJoCo contacts; see contact_state.h.
+#include "sim/contact_state.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenes/fingers.h"
+
+namespace blanch::sim {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+}  // namespace
+
+ContactProbe::ContactProbe(const HandModel& hand, const World& world) : hand_(hand) {
+    object_geom_ = world.id(mjOBJ_GEOM, "object");
+    for (int f = 0; f < 5; ++f) {
+        const Fingertip& tip = hand.tips[size_t(f)];
+        body_[size_t(f)] = world.id(mjOBJ_BODY, tip.body);
+        geom_[size_t(f)] = world.id(mjOBJ_GEOM, tip.geom);
+        const std::string dip = f == 0 ? "thumb-ip" : std::string(kFingerNames[f]) + "-dip";
+        Vec3 axis(1, 0, 0);
+        for (const Hinge& h : hand.hinges)
+            if (h.name == dip) axis = h.axis;
+        dip_qpos_[size_t(f)] = world.m()->jnt_qposadr[world.id(mjOBJ_JOINT, dip)];
+        // Body frames are world-aligned at rest, so the hinge's rest world axis is its body
+        // axis. x: the flexion axis made tangent to the pad; y = z x x (toward the tip).
+        const Vec3 n = normalize(tip.normal_local);
+        Vec3 x = axis - n * dot(axis, n);
+        x = length(x) > 1e-6f ? normalize(x) : normalize(cross(n, Vec3(0, 1, 0)));
+        axis_x_[size_t(f)] = x;
+        axis_y_[size_t(f)] = cross(n, x);
+    }
+}
+
+std::array<DigitContact, 5> ContactProbe::measure(const World& world) const {
+    const mjModel* m = world.m();
+    const mjData* d = world.d();
+    std::array<DigitContact, 5> out;
+    for (size_t f = 0; f < 5; ++f) {
+        const int b = body_[f];
+        const mjtNum* R = d->xmat + 9 * b;
+        // Pad frame in world: origin, tangents.
+        auto to_world = [&](Vec3 v) {
+            return Vec3(float(R[0] * v.x + R[1] * v.y + R[2] * v.z),
+                        float(R[3] * v.x + R[4] * v.y + R[5] * v.z),
+                        float(R[6] * v.x + R[7] * v.y + R[8] * v.z));
+        };
+        const Vec3 origin =
+            to_world(hand_.tips[f].pad_local) +
+            Vec3(float(d->xpos[3 * b]), float(d->xpos[3 * b + 1]), float(d->xpos[3 * b + 2]));
+        const Vec3 ex = to_world(axis_x_[f]), ey = to_world(axis_y_[f]);
+        double w = 0, sx = 0, sy = 0, sxx = 0, syy = 0, hertz = 0;
+        for (int c = 0; c < d->ncon; ++c) {
+            const mjContact& con = d->contact[c];
+            bool mine = (con.geom1 == geom_[f] && con.geom2 == object_geom_) ||
+                        (con.geom2 == geom_[f] && con.geom1 == object_geom_);
+            if (!mine) continue;
+            out[f].touching = true;
+            mjtNum fr[6];
+            mj_contactForce(m, d, c, fr);
+            const double fn = std::max(0.0, double(fr[0]));
+            const Vec3 p = Vec3(float(con.pos[0]), float(con.pos[1]), float(con.pos[2])) - origin;
+            const double x = 1000.0 * dot(p, ex), y = 1000.0 * dot(p, ey);
+            // Penetration depth (dist < 0 overlaps) and the Hertz disc of the capsule.
+            const double depth_mm = std::max(0.0, -1000.0 * double(con.dist));
+            const double a_mm = std::sqrt(2.0 * 1000.0 * hand_.tips[f].radius_m * depth_mm);
+            w += fn;
+            sx += fn * x;
+            sy += fn * y;
+            sxx += fn * x * x;
+            syy += fn * y * y;
+            hertz += fn * 0.4 * a_mm * a_mm;  // (a sqrt(2/5))^2
+        }
+        out[f].force_n = w;
+        if (w > 0) {
+            const double cx = sx / w, cy = sy / w;
+            out[f].cop_mm[0] = cx;
+            out[f].cop_mm[1] = cy;
+            const double var = std::max(0.0, sxx / w - cx * cx) + std::max(0.0, syy / w - cy * cy);
+            out[f].spread_mm = std::sqrt(var + hertz / w);
+        }
+        out[f].dip_deg = d->qpos[dip_qpos_[f]] * kRadToDeg;
+    }
+    return out;
+}
+
+}  // namespace blanch::sim
