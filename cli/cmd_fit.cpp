@@ -40,6 +40,9 @@ int cmd_fit(const Args& args) {
     p.flag("--no-report", "skip the report pictures", &no_report);
     p.flag("-q,--quiet", "print nothing on success", &quiet);
     p.flag("--strict", "exit 2 (writing nothing) when the fit looks like junk", &strict);
+    bool force_only = false;
+    p.flag("--force-only",
+           "the paper's spline over force alone, even when the set has contact state", &force_only);
     if (!p.parse(args)) return 0;
     if (o.resolution < 8) throw UsageError("--resolution must be at least 8");
     if (o.components < 1 || o.components > fitting::kMaxComponents)
@@ -52,6 +55,7 @@ int cmd_fit(const Args& args) {
         throw UsageError("--forces-from must be auto, csv or pressure");
     o.register_examples = !no_register;
     o.compensate_exposure = !no_exposure;
+    o.contact_state = !force_only;
 
     // Stages on stderr (stdout keeps the summary), each with the time since the start.
     auto stage = [&](const std::string& what) {

@@ -35,10 +35,15 @@ int cmd_synth(const Args& args) {
     p.option("--drift", "FRACTION", "exposure drift between shots, e.g. 0.02 (default 0)",
              &o.drift);
     p.option("--bits", "B", "PNG bit depth, 8 or 16 (default 16)", &o.bits);
+    std::string vary;
+    p.option("--vary", "LIST",
+             "contact state varied per example: any of cop,spread,dip (default none: force only)",
+             &vary);
     bool quiet = false;
     p.flag("-q,--quiet", "no progress on stderr", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("synth", o.out_dir);
+    if (!vary.empty()) fitting::parse_synth_vary(vary, o);
     long long w = 0, h = 0;  // wide, so a huge size is refused rather than wrapped
     if (std::sscanf(size.c_str(), "%lldx%lld", &w, &h) != 2)
         throw UsageError("--size: expected WxH, got '" + size + "'");

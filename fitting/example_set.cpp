@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/atomic_file.h"
+#include "core/contact_state.h"
 #include "core/error.h"
 #include "fitting/csv.h"
 #include "fitting/pressure.h"
@@ -24,6 +25,12 @@ bool looks_like_image(const std::string& filename) {
          {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".bmp", ".tga", ".webp"})
         if (ext == e) return true;
     return false;
+}
+
+static std::string format_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
 }
 
 static std::string format_force(double f) {
@@ -49,20 +56,38 @@ static std::vector<Example> read_forces_csv(const std::string& dir, const std::s
     if (lines.empty())
         throw InputError(csv, "empty: expected a header 'image,force_n[,cop_x,cop_y]'");
     const CsvLine& header = lines[0];
-    int col_image = -1, col_force = -1, col_cx = -1, col_cy = -1;
+    int col_image = -1, col_force = -1, col_cx = -1, col_cy = -1, col_spread = -1, col_dip = -1;
     for (int i = 0; i < int(header.fields.size()); ++i) {
         const std::string& h = header.fields[i];
-        if (h == "image")
-            col_image = i;
-        else if (h == "force_n")
-            col_force = i;
-        else if (h == "cop_x")
-            col_cx = i;
-        else if (h == "cop_y")
-            col_cy = i;
+        int* col = h == "image"                      ? &col_image
+                   : h == "force_n"                  ? &col_force
+                   : h == "cop_x_mm" || h == "cop_x" ? &col_cx
+                   : h == "cop_y_mm" || h == "cop_y" ? &col_cy
+                   : h == "spread_mm"                ? &col_spread
+                   : h == "dip_deg"                  ? &col_dip
+                                                     : nullptr;
+        if (!col) continue;  // other columns (notes, sensor ids) are the user's
+        if (*col >= 0)
+            throw InputError(csv, header.number,
+                             "column '" + h + "' given twice (or as both " + "cop_x and cop_x_mm)");
+        *col = i;
     }
     if (col_image < 0 || col_force < 0)
         throw InputError(csv, header.number, "header must name the columns 'image' and 'force_n'");
+    if ((col_cx >= 0) != (col_cy >= 0))
+        throw InputError(csv, header.number,
+                         "the centre of pressure needs both columns cop_x_mm and cop_y_mm");
+    // A contact-state value within the bounds every reader checks (core/contact_state.h).
+    auto contact_value = [&](const CsvLine& l, int col, const char* name, double lo, double hi,
+                             const char* unit) {
+        double v = parse_number(l.fields[col], csv, l.number, name);
+        if (v < lo || v > hi)
+            throw InputError(csv, l.number,
+                             std::string(name) + " " + l.fields[col] + " " + unit +
+                                 " is outside [" + format_number(lo) + ", " + format_number(hi) +
+                                 "] " + unit);
+        return v;
+    };
     std::vector<Example> out;
     for (size_t r = 1; r < lines.size(); ++r) {
         const CsvLine& l = lines[r];
@@ -81,9 +106,20 @@ static std::vector<Example> read_forces_csv(const std::string& dir, const std::s
                              "image '" + e.image_name + "' does not exist in " + dir);
         e.force_n = parse_force(l.fields[col_force], csv, l.number);
         if (col_cx >= 0 && col_cy >= 0) {
-            e.cop_x_mm = parse_number(l.fields[col_cx], csv, l.number, "cop_x");
-            e.cop_y_mm = parse_number(l.fields[col_cy], csv, l.number, "cop_y");
+            e.cop_x_mm =
+                contact_value(l, col_cx, "cop_x_mm", -kMaxContactCopMm, kMaxContactCopMm, "mm");
+            e.cop_y_mm =
+                contact_value(l, col_cy, "cop_y_mm", -kMaxContactCopMm, kMaxContactCopMm, "mm");
             e.has_cop = true;
+        }
+        if (col_spread >= 0) {
+            e.spread_mm = contact_value(l, col_spread, "spread_mm", 0, kMaxContactSpreadMm, "mm");
+            e.has_spread = true;
+        }
+        if (col_dip >= 0) {
+            e.dip_deg = contact_value(l, col_dip, "dip_deg", kMinContactDipDeg, kMaxContactDipDeg,
+                                      "degrees");
+            e.has_dip = true;
         }
         out.push_back(std::move(e));
     }
@@ -111,8 +147,10 @@ static std::vector<Example> read_pressure_folder(const std::string& dir, const s
         ContactForce f = force_from_pressure(read_pressure_csv(e.force_file));
         e.force_n = f.force_n;
         e.cop_x_mm = f.cop_x_mm;
-        e.cop_y_mm = f.cop_y_mm;
+        e.cop_y_mm = -f.cop_y_mm;  // the pad frame's y runs toward the tip, the grid's row 0
         e.has_cop = true;
+        e.spread_mm = f.spread_mm;
+        e.has_spread = true;
         out.push_back(std::move(e));
     }
     return out;

@@ -1,6 +1,8 @@
 // An example set on disk (DESIGN "Contracts"): fingertip photos of one finger at several
-// contact forces, with the forces from `forces.csv` (image,force_n[,cop_x,cop_y]) or from one
-// 4×4 pressure grid per image (`pressure/<image stem>.csv`), and an optional `mask.png`.
+// contact forces, with the forces from `forces.csv` (image,force_n and optionally the contact
+// state: cop_x_mm,cop_y_mm, spread_mm, dip_deg; the older names cop_x,cop_y are read as the CoP)
+// or from one 4×4 pressure grid per image (`pressure/<image stem>.csv`: force, CoP and spread
+// computed from the grid), and an optional `mask.png`.
 // Reading it checks everything that can be checked without decoding pixels, so that bad
 // input fails fast with the file and line to fix.
 #pragma once
@@ -18,8 +20,14 @@ struct Example {
     std::string image_name;  // as named in the set (relative to its folder)
     double force_n = 0;
     bool has_cop = false;
-    double cop_x_mm = 0, cop_y_mm = 0;  // centre of pressure from the grid centre
-    std::string force_file;             // where the force came from, for error messages
+    // Centre of pressure from the grid centre in the pad frame (core/contact_state.h): x along
+    // the grid's columns, y toward the tip (the grid's row 0).
+    double cop_x_mm = 0, cop_y_mm = 0;
+    bool has_spread = false;
+    double spread_mm = 0;  // RMS radius of the pressure distribution about the CoP
+    bool has_dip = false;
+    double dip_deg = 0;      // distal interphalangeal flexion
+    std::string force_file;  // where the force came from, for error messages
     int force_line = 0;
 };
 

@@ -3,6 +3,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "fitting/contact_metric.h"
 #include "fitting/fit_sanity.h"
 #include "fitting/pca.h"
 #include "fitting/photo.h"
@@ -156,6 +158,46 @@ double masked_mse(const Image& a, const Image& b, const Image& mask) {
     return count > 0 ? s / count : 0.0;
 }
 
+ContactPoints contact_points(const ExampleSet& set, const std::vector<int>& used) {
+    ContactPoints cp;
+    cp.dims = {ContactDim::Force};
+    bool cop = true, spread = true, dip = true;
+    for (int i : used) {
+        const Example& e = set.examples[size_t(i)];
+        cop = cop && e.has_cop;
+        spread = spread && e.has_spread;
+        dip = dip && e.has_dip;
+    }
+    if (cop) cp.dims.insert(cp.dims.end(), {ContactDim::CopX, ContactDim::CopY});
+    if (spread) cp.dims.push_back(ContactDim::Spread);
+    if (dip) cp.dims.push_back(ContactDim::Dip);
+    for (int i : used) {
+        const Example& e = set.examples[size_t(i)];
+        std::vector<double> row;
+        for (ContactDim d : cp.dims) {
+            switch (d) {
+                case ContactDim::Force:
+                    row.push_back(e.force_n);
+                    break;
+                case ContactDim::CopX:
+                    row.push_back(e.cop_x_mm);
+                    break;
+                case ContactDim::CopY:
+                    row.push_back(e.cop_y_mm);
+                    break;
+                case ContactDim::Spread:
+                    row.push_back(e.spread_mm);
+                    break;
+                case ContactDim::Dip:
+                    row.push_back(e.dip_deg);
+                    break;
+            }
+        }
+        cp.x.push_back(std::move(row));
+    }
+    return cp;
+}
+
 FitResult fit_model(const PreparedSet& ps, const FitOptions& options, int leave_out) {
     FitResult fr;
     const int n = int(ps.linear.size());
@@ -232,6 +274,31 @@ FitResult fit_model(const PreparedSet& ps, const FitOptions& options, int leave_
         }
     }
 
+    if (options.contact_state) {
+        ContactPoints cp = contact_points(ps.set, fr.used);
+        if (cp.dims.size() > 1) {
+            std::vector<Coefficients> yc(fr.used.size(), Coefficients{});
+            for (size_t u = 0; u < fr.used.size(); ++u)
+                for (int k = 0; k < m; ++k) yc[u][k] = pca.coefficients[u][k];
+            ContactMetric metric = choose_contact_metric(cp.dims, cp.x, yc);
+            if (metric.dims.size() > 1) {
+                std::vector<int> cols;
+                for (ContactDim d : metric.dims)
+                    cols.push_back(
+                        int(std::find(cp.dims.begin(), cp.dims.end(), d) - cp.dims.begin()));
+                std::vector<std::vector<double>> x(cp.x.size());
+                for (size_t u = 0; u < cp.x.size(); ++u)
+                    for (int c : cols) x[u].push_back(cp.x[u][size_t(c)]);
+                ContactModel cm;
+                cm.spline = ContactSpline::fit(metric.dims, x, yc, metric.scales, metric.lambda,
+                                               metric.gate_n);
+                cm.loo = metric.loo;
+                cm.force_only_loo = metric.force_only_loo;
+                model.contact = std::move(cm);
+            }
+        }
+    }
+
     for (size_t u = 0; u < fr.used.size(); ++u) {
         const int i = fr.used[u];
         ExampleRecord r;
@@ -295,6 +362,22 @@ std::string fit_summary(const PreparedSet& ps, const FitResult& fr) {
     std::snprintf(buf, sizeof buf, "worst reconstruction RMSE (linear RGB, %d components): %.5f\n",
                   m.components, fr.worst_reconstruction_rmse);
     o << buf;
+    if (m.contact) {
+        const ContactSpline& c = m.contact->spline;
+        o << "contact-state spline over";
+        for (int k = 0; k < c.dimensions(); ++k) {
+            std::snprintf(buf, sizeof buf, " %s (scale %.3g)", contact_dim_name(c.dims[size_t(k)]),
+                          c.scales[size_t(k)]);
+            o << buf;
+        }
+        std::snprintf(buf, sizeof buf,
+                      ", force gate %.3g N, lambda %.3g; leave-one-out error %.4g vs %.4g over "
+                      "force alone\n",
+                      c.gate_n, c.lambda, m.contact->loo, m.contact->force_only_loo);
+        o << buf;
+    } else {
+        o << "spline over force alone\n";
+    }
     o << check_fit(ps, fr).summary();
     return o.str();
 }

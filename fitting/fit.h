@@ -25,7 +25,18 @@ struct FitOptions {
     bool register_examples = true;
     bool compensate_exposure = true;
     ForceSource force_source = ForceSource::Auto;
+    // Fit the spline over contact state (fitting/contact_spline.h) when the set has contact
+    // dimensions and leave-one-out says they help; false: the force-only model.
+    bool contact_state = true;
 };
+
+/// The candidate contact dimensions of a set (force first; CoP, spread, DIP where every
+/// example has them) and each example's point in them, rows in `used` order.
+struct ContactPoints {
+    std::vector<ContactDim> dims;
+    std::vector<std::vector<double>> x;
+};
+ContactPoints contact_points(const ExampleSet& set, const std::vector<int>& used);
 
 /// The examples at analysis resolution in the reference's frame (registered, clamped, not
 /// yet exposure-compensated: exposure is estimated together with σh in fit_model).

@@ -40,4 +40,17 @@ std::vector<double> solve_linear(const std::vector<double>& a, int n, const std:
     return out;
 }
 
+std::vector<double> invert_matrix(const std::vector<double>& a, int n) {
+    Eigen::MatrixXd am(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) am(i, j) = a[size_t(i) * n + j];
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(am);
+    if (!lu.isInvertible()) throw std::runtime_error("singular linear system");
+    Eigen::MatrixXd inv = lu.inverse();
+    std::vector<double> out(size_t(n) * n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) out[size_t(i) * n + j] = inv(i, j);
+    return out;
+}
+
 }  // namespace blanch::fitting

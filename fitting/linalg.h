@@ -20,4 +20,9 @@ SymmetricEigen symmetric_eigen(const std::vector<double>& a, int n);
 std::vector<double> solve_linear(const std::vector<double>& a, int n, const std::vector<double>& b,
                                  int m);
 
+/// The inverse of a square n×n matrix (row-major), by LU with partial pivoting (the
+/// leave-one-out residuals of a spline need its diagonal). Throws std::runtime_error if A is
+/// singular.
+std::vector<double> invert_matrix(const std::vector<double>& a, int n);
+
 }  // namespace blanch::fitting

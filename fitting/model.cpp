@@ -22,6 +22,14 @@ std::array<float, kMaxComponents> FingertipModel::coefficients(double force_n) c
     return y;
 }
 
+std::array<float, kMaxComponents> FingertipModel::coefficients(const ContactState& c) const {
+    if (!contact) return coefficients(c.force_n);
+    Coefficients y = contact->spline(c);
+    std::array<float, kMaxComponents> out{};
+    for (int k = 0; k < components && k < kMaxComponents; ++k) out[k] = float(y[k]);
+    return out;
+}
+
 Image FingertipModel::synthesize_coefficients(const std::array<double, kMaxComponents>& y) const {
     Image out(base.width, base.height, 3);
     for (int py = 0; py < base.height; ++py)
@@ -118,6 +126,62 @@ struct ModelReader {
 
 const char* const kImageKeys[3] = {"eigen", "mask", "base"};
 
+// model.json "contact_spline": every array the size its dimensions and centres say.
+ContactModel read_contact_model(const ModelReader& R, const json& cs) {
+    const std::string w = "contact_spline";
+    ContactModel out;
+    ContactSpline& c = out.spline;
+    const json& dims = R.at(cs, "dims", w);
+    if (!dims.is_array() || dims.empty() || dims.size() > size_t(kContactDims))
+        R.fail(w + ".dims", "expected 1 to " + std::to_string(kContactDims) + " dimension names");
+    for (size_t k = 0; k < dims.size(); ++k) {
+        int d = dims[k].is_string() ? contact_dim_from_name(dims[k].get<std::string>()) : -1;
+        if (d < 0 || (k == 0) != (d == int(ContactDim::Force)))
+            R.fail(w + ".dims[" + std::to_string(k) + "]",
+                   "expected force_n first, then cop_x_mm, cop_y_mm, spread_mm or dip_deg; got " +
+                       dims[k].dump());
+        c.dims.push_back(ContactDim(d));
+    }
+    const size_t d = c.dims.size();
+    c.scales = R.numbers(cs, "scales", w, d);
+    for (double s : c.scales)
+        if (!(s > 0)) R.fail(w + ".scales", "must be positive");
+    c.lambda = R.number(cs, "lambda", w);
+    if (c.lambda < 0) R.fail(w + ".lambda", "must be >= 0");
+    c.gate_n = R.number_or(cs, "force_gate_n", 0.0, w);
+    if (c.gate_n < 0) R.fail(w + ".force_gate_n", "must be >= 0");
+    c.lo = R.numbers(cs, "lo", w, d);
+    c.hi = R.numbers(cs, "hi", w, d);
+    c.defaults = R.numbers(cs, "defaults", w, d);
+    const json& centres = R.at(cs, "centres", w);
+    const json& weights = R.at(cs, "weights", w);
+    if (!centres.is_array() || centres.size() < d + 2)
+        R.fail(w + ".centres", "expected at least " + std::to_string(d + 2) + " centres");
+    for (size_t i = 0; i < centres.size(); ++i) {
+        const std::string ci = "[" + std::to_string(i) + "]";
+        c.centres.push_back(R.numbers(centres[i], w + ".centres" + ci, d));
+        auto wi = R.numbers(R.element(weights, i, w + ".weights"), w + ".weights" + ci,
+                            size_t(kComponents));
+        Coefficients cw{};
+        std::copy(wi.begin(), wi.end(), cw.begin());
+        c.weights.push_back(cw);
+    }
+    if (weights.size() != centres.size()) R.fail(w + ".weights", "one per centre");
+    const json& affine = R.at(cs, "affine", w);
+    if (!affine.is_array() || affine.size() != d + 1)
+        R.fail(w + ".affine", "expected " + std::to_string(d + 1) + " rows");
+    for (size_t k = 0; k <= d; ++k) {
+        auto a =
+            R.numbers(affine[k], w + ".affine[" + std::to_string(k) + "]", size_t(kComponents));
+        Coefficients ca{};
+        std::copy(a.begin(), a.end(), ca.begin());
+        c.affine.push_back(ca);
+    }
+    out.loo = R.number_or(cs, "loo", 0.0, w);
+    out.force_only_loo = R.number_or(cs, "force_only_loo", 0.0, w);
+    return out;
+}
+
 // The file names a model.json in `dir` records for its images (empty when there is none or it
 // cannot be read): the files a new save must not overwrite.
 std::vector<std::string> recorded_files(const std::string& dir) {
@@ -191,6 +255,30 @@ void save_model(const FingertipModel& m, const std::string& dir) {
         spline["end_values"].push_back({s.value_lo, s.value_hi});
     }
     j["spline"] = spline;
+    if (m.contact) {
+        const ContactSpline& c = m.contact->spline;
+        json cs;
+        cs["kernel"] = "r^2 ln r";
+        cs["affine_term"] = true;
+        cs["metric"] =
+            "r = |z(x) - z(x_j)|, z_0 = F / s_0, z_k = (x_k - defaults_k) (1 - exp(-F / "
+            "force_gate_n)) / s_k (gate 1 when force_gate_n = 0); scales, gate and lambda chosen "
+            "by leave-one-out";
+        cs["outside_range"] = "clamp each dimension to [lo, hi]; zero at or below the lowest force";
+        for (ContactDim d : c.dims) cs["dims"].push_back(contact_dim_name(d));
+        cs["scales"] = c.scales;
+        cs["lambda"] = c.lambda;
+        cs["force_gate_n"] = c.gate_n;
+        cs["lo"] = c.lo;
+        cs["hi"] = c.hi;
+        cs["defaults"] = c.defaults;
+        cs["centres"] = c.centres;
+        cs["weights"] = c.weights;
+        cs["affine"] = c.affine;
+        cs["loo"] = m.contact->loo;
+        cs["force_only_loo"] = m.contact->force_only_loo;
+        j["contact_spline"] = cs;
+    }
     for (const ExampleRecord& e : m.examples) {
         j["examples"].push_back({{"image", e.image},
                                  {"force_n", e.force_n},
@@ -269,9 +357,11 @@ FingertipModel load_model(const std::string& dir) {
     if (j.value("format", json()).dump() != json(kModelFormat).dump())
         throw InputError(path,
                          std::string("not a model file: format must be \"") + kModelFormat + "\"");
-    if (R.integer(j, "version", "") != kModelVersion)
+    const long long version = R.integer(j, "version", "");
+    if (version < kMinModelVersion || version > kModelVersion)
         throw InputError(path, "unsupported version " + j.at("version").dump() +
-                                   " (this blanch reads " + std::to_string(kModelVersion) + ")");
+                                   " (this blanch reads " + std::to_string(kMinModelVersion) +
+                                   " to " + std::to_string(kModelVersion) + ")");
     if (j.contains("log_base") && j["log_base"] != json("e"))
         throw InputError(path, "log_base must be \"e\" (natural log absorption)");
     auto s = R.numbers(j, "sigma_h", "", 3);
@@ -342,6 +432,8 @@ FingertipModel load_model(const std::string& dir) {
         m.examples.push_back(r);
     }
     if (j.contains("source")) m.source_dir = R.string(j, "source", "");
+    if (version >= 2 && j.contains("contact_spline"))
+        m.contact = read_contact_model(R, j["contact_spline"]);
 
     const json& resolution = R.at(j, "resolution", "");
     long long w = R.integer(resolution, "width", "resolution"),

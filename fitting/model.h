@@ -5,12 +5,15 @@
 // dq = y(F)·U(st), α = −ln(base) + dq σh, c = clamp(exp(−α), 0, 1).
 #pragma once
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/contact_state.h"
 #include "core/image.h"
 #include "core/skin_model_constants.h"
 #include "core/vec.h"
+#include "fitting/contact_spline.h"
 #include "fitting/registration.h"
 #include "fitting/spline.h"
 
@@ -18,7 +21,17 @@ namespace blanch::fitting {
 
 constexpr int kMaxComponents = kComponents;  // the eigen textures a model holds, at most
 constexpr const char* kModelFormat = "blanch-fingertip-model";
-constexpr int kModelVersion = 1;
+// Version 2 adds the optional "contact_spline" (issue 14); version 1 files still load.
+constexpr int kModelVersion = 2;
+constexpr int kMinModelVersion = 1;
+
+/// The appearance model over contact state, when the capture has contact dimensions that
+/// explain the appearance better than force alone (fitting/contact_metric.h).
+struct ContactModel {
+    ContactSpline spline;
+    double loo = 0;             // Σ leave-one-out squared coefficient error at the choice
+    double force_only_loo = 0;  // the same for the force-only spline
+};
 
 /// What the fit records about each example (model.json "examples").
 struct ExampleRecord {
@@ -37,6 +50,7 @@ struct FingertipModel {
     int components = kMaxComponents;   // M used (1..4); channels past M are zero
     std::array<double, kMaxComponents> variance_explained{};
     std::array<PolyharmonicSpline, kMaxComponents> splines;  // y_k(force_n)
+    std::optional<ContactModel> contact;                     // y(contact state), if fitted
     Image eigen;                          // 4 channels U0..U3, unit length over the analysis mask
     Image mask;                           // 1 channel: Σ_k |U_k| normalised to [0, 1]
     Image base;                           // 3 channels: the zero-force example, linear RGB
@@ -46,6 +60,9 @@ struct FingertipModel {
     /// y(F), each component's spline, held at the end values outside the examples'
     /// forces; exactly zero at (and below) the reference force.
     std::array<float, kMaxComponents> coefficients(double force_n) const;
+    /// y at a full contact state: the contact spline when the model has one (fields the
+    /// state lacks take the spline's defaults), else the force splines at c.force_n.
+    std::array<float, kMaxComponents> coefficients(const ContactState& c) const;
     /// The Figure-6 reconstruction at a force over the whole image: exp(−(α_base + dq σh)),
     /// clamped to [kMinReflectance, 1].
     Image synthesize(double force_n) const;

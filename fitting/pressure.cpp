@@ -25,6 +25,14 @@ ContactForce force_from_pressure(const PressureGrid& grid) {
     if (sum_kpa > 0) {
         f.cop_x_mm = sx / sum_kpa;
         f.cop_y_mm = sy / sum_kpa;
+        double s2 = 0;  // second moment about the CoP (not E[x²] − cop²: no cancellation)
+        for (int r = 0; r < kPressureGridSize; ++r)
+            for (int k = 0; k < kPressureGridSize; ++k) {
+                double dx = (k - c) * kTaxelPitchMm - f.cop_x_mm;
+                double dy = (r - c) * kTaxelPitchMm - f.cop_y_mm;
+                s2 += grid.pressure_kpa[r][k] * (dx * dx + dy * dy);
+            }
+        f.spread_mm = std::sqrt(s2 / sum_kpa);
     }
     return f;
 }

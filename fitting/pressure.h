@@ -1,6 +1,7 @@
 // Contact force from a TekScan-style pressure image (paper section 3): the fingertip covers a
 // 4×4 grid of taxels at 6.2 taxels/cm²; force = Σ pressure × taxel area, centre of pressure =
-// pressure-weighted mean taxel position.
+// pressure-weighted mean taxel position, contact spread = the pressure-weighted RMS distance
+// of the taxel centres from the centre of pressure (issue 14: sharp versus flat contacts).
 #pragma once
 #include <array>
 #include <cmath>
@@ -23,6 +24,8 @@ struct ContactForce {
     // Centre of pressure in mm from the grid centre, x along columns, y along rows; (0, 0)
     // when there is no pressure.
     double cop_x_mm = 0, cop_y_mm = 0;
+    // sqrt(Σ p |x − cop|² / Σ p) over the taxel centres, mm; 0 with no pressure or one taxel.
+    double spread_mm = 0;
 };
 
 ContactForce force_from_pressure(const PressureGrid& grid);

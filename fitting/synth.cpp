@@ -98,7 +98,15 @@ struct Tissue {
     bool background = false;
 };
 
-Tissue tissue_at(const Subject& s, uint64_t seed, double u, double v) {
+// How a shot's contact state moves the patterns (docs/synth.md, "Contact state"): the
+// distal whitening (B_1's nail-bed part) and the mid-nail front (B_3) shift by (du, dv) and
+// their widths scale by w. {0, 0, 1} is the force-only capture.
+struct ContactShift {
+    double du = 0, dv = 0, w = 1;
+};
+
+Tissue tissue_at(const Subject& s, uint64_t seed, double u, double v,
+                 const ContactShift& cs = ContactShift{}) {
     Tissue t;
     // Finger silhouette: a half-ellipse tip above a straight-sided finger.
     const double rf = 0.78, v_tip = -0.35, ht = 0.6;
@@ -139,11 +147,14 @@ Tissue tissue_at(const Subject& s, uint64_t seed, double u, double v) {
     // The blood change, in three force-independent patterns (paper Figures 4 to 6).
     const double a = s.blood_scale;
     double side = gauss((std::abs(u) - 0.62) / 0.12) * (1 - smoothstep(0.0, 0.4, v));
-    t.basis[0] = -a * (0.55 * gauss(u / (0.8 * nw)) * gauss((v - (v_free + 0.30)) / 0.30) * bed +
+    const double uc = u - cs.du, vc = v - cs.dv;
+    t.basis[0] = -a * (0.55 * gauss(uc / (0.8 * nw * cs.w)) *
+                           gauss((vc - (v_free + 0.30)) / (0.30 * cs.w)) * bed +
                        0.35 * side * skin);
     t.basis[1] = a * 0.30 * gauss((v - v_cut) / 0.14) * std::max(0.0, 1 - std::abs(u) / rf) *
                  finger * (1 - free_edge);
-    t.basis[2] = -a * 0.35 * gauss((v - vn) / 0.22) * gauss(u / (0.7 * nw)) * (bed + 0.5 * lunula);
+    t.basis[2] = -a * 0.35 * gauss((vc - vn) / (0.22 * cs.w)) * gauss(uc / (0.7 * nw * cs.w)) *
+                 (bed + 0.5 * lunula);
     return t;
 }
 
@@ -172,6 +183,25 @@ std::string stem_of(int i) {
 }
 
 }  // namespace
+
+void parse_synth_vary(const std::string& list, SynthOptions& o) {
+    size_t start = 0;
+    while (start <= list.size()) {
+        size_t c = list.find(',', start);
+        std::string item =
+            list.substr(start, c == std::string::npos ? std::string::npos : c - start);
+        if (item == "cop")
+            o.vary_cop = true;
+        else if (item == "spread")
+            o.vary_spread = true;
+        else if (item == "dip")
+            o.vary_dip = true;
+        else
+            throw UsageError("--vary: unknown '" + item + "' (expected cop, spread, dip)");
+        if (c == std::string::npos) break;
+        start = c + 1;
+    }
+}
 
 Rgb synth_subject_sigma_h(int k) {
     return normalize(subject(k).sigma_h);
@@ -215,8 +245,35 @@ void write_synthetic_set(const SynthOptions& o) {
     truth["jitter_px"] = o.jitter_px;
     truth["drift"] = o.drift;
     truth["force_profiles"] = {"1-exp(-F/2.5)", "F^2/(F^2+25)", "1-exp(-(F/7)^3)"};
+    // The generating length scales: the change in each dimension that moves the distal
+    // whitening by one standard deviation of its Gaussian profile (exp(−x²/w²) has standard
+    // deviation w/√2); for the spread, the change whose widening alters the profile as much
+    // (in L2) as that shift: Δln w = √(2/3), so Δln spread = √(8/3) at the nominal spread;
+    // for the force, the force over which the first pattern rises by 1 − 1/e (docs/synth.md).
+    // Only the ratios to the force's matter to a metric (contact_metric.h fixes the force's
+    // scale at 1 N).
+    const double sigma_u = 0.8 * s.nail_half_width / std::sqrt(2.0),
+                 sigma_v = 0.30 / std::sqrt(2.0);
+    nlohmann::json scales = {{"force_n", kSynthForceScaleN}};
+    if (o.vary_cop) {
+        scales["cop_x_mm"] = sigma_u / kSynthCopGain;
+        scales["cop_y_mm"] = sigma_v / kSynthCopGain;
+    }
+    if (o.vary_spread) scales["spread_mm"] = std::sqrt(8.0 / 3.0) * kSynthNominalSpreadMm;
+    if (o.vary_dip) scales["dip_deg"] = sigma_v / kSynthDipGain;
+    truth["contact"] = {
+        {"varied", {{"cop", o.vary_cop}, {"spread", o.vary_spread}, {"dip", o.vary_dip}}},
+        {"cop_gain_units_per_mm", kSynthCopGain},
+        {"dip_gain_units_per_deg", kSynthDipGain},
+        {"nominal_spread_mm", kSynthNominalSpreadMm},
+        {"nominal_dip_deg", kSynthNominalDipDeg},
+        {"mm_per_unit", 10.0},
+        {"length_scales", scales}};
     std::ostringstream csv;
-    csv << "image,force_n,cop_x,cop_y\n";
+    csv << "image,force_n,cop_x_mm,cop_y_mm";
+    if (o.vary_spread) csv << ",spread_mm";
+    if (o.vary_dip) csv << ",dip_deg";
+    csv << "\n";
 
     // Reference-frame maps: the mask, q0 and the truth basis.
     {
@@ -252,6 +309,35 @@ void write_synthetic_set(const SynthOptions& o) {
             theta = 0.5 * o.jitter_px / S * (2 * uniform(o.seed, 1000 + i, 3) - 1);
         }
         const double ct = std::cos(theta), st = std::sin(theta);
+        // Pressure: a Gaussian blob under the pad, scaled to the force. Force-only: σ = 1
+        // taxel around a centre within ±0.3 taxel of the grid centre. Varied: the centre
+        // within ±1 taxel (±4 mm) and σ for a spread of 2 to 6 mm.
+        PressureGrid shape;
+        const double jitter = o.vary_cop ? 1.0 : 0.3;
+        double cx = 1.5 + jitter * (2 * uniform(o.seed, 2000 + i, 0) - 1);
+        double cy = 1.5 + jitter * (2 * uniform(o.seed, 2000 + i, 1) - 1);
+        double sigma_t = 1.0;
+        if (o.vary_spread)
+            sigma_t = (2.0 + 4.0 * uniform(o.seed, 2000 + i, 2)) / (std::sqrt(2.0) * kTaxelPitchMm);
+        for (int r = 0; r < kPressureGridSize; ++r)
+            for (int k = 0; k < kPressureGridSize; ++k)
+                shape.pressure_kpa[r][k] = std::exp(
+                    -0.5 * ((k - cx) * (k - cx) + (r - cy) * (r - cy)) / (sigma_t * sigma_t));
+        PressureGrid grid = pressure_for_force(shape, force);
+        ContactForce cf = force_from_pressure(grid);
+        const double dip = o.vary_dip ? 40.0 * uniform(o.seed, 2000 + i, 3) : kSynthNominalDipDeg;
+        // The contact state as the sensors report it moves the patterns. Pad frame
+        // (core/contact_state.h): x along the grid's columns (image +u), y toward the tip,
+        // which is the grid's row 0 and the image's −v.
+        const double cop_x = cf.cop_x_mm, cop_y = -cf.cop_y_mm;
+        ContactShift cs;
+        if (o.vary_cop) {
+            cs.du = kSynthCopGain * cop_x;
+            cs.dv = -kSynthCopGain * cop_y;
+        }
+        if (o.vary_dip) cs.dv += kSynthDipGain * (dip - kSynthNominalDipDeg);
+        if (o.vary_spread && cf.spread_mm > 0)
+            cs.w = std::sqrt(cf.spread_mm / kSynthNominalSpreadMm);
         double prof[3];
         force_profile(force, prof);
         std::vector<uint16_t> px(size_t(W) * H * 3);
@@ -263,7 +349,7 @@ void write_synthetic_set(const SynthOptions& o) {
                 // Example pixel -> reference pixel: the inverse of x' = R(x − c) + c + t.
                 double dx = x + 0.5 - 0.5 * W - tx, dy = y + 0.5 - 0.5 * H - ty;
                 double rx = ct * dx + st * dy, ry = -st * dx + ct * dy;
-                Tissue t = tissue_at(s, tex_seed, rx / S, ry / S);
+                Tissue t = tissue_at(s, tex_seed, rx / S, ry / S, cs);
                 double change = prof[0] * t.basis[0] + prof[1] * t.basis[1] + prof[2] * t.basis[2];
                 size_t p = size_t(y) * W + x;
                 for (int c = 0; c < 3; ++c) {
@@ -275,34 +361,39 @@ void write_synthetic_set(const SynthOptions& o) {
                 }
                 // Truth in the reference frame.
                 double u = (x + 0.5 - 0.5 * W) / S, v = (y + 0.5 - 0.5 * H) / S;
-                Tissue r = tissue_at(s, tex_seed, u, v);
+                Tissue r = tissue_at(s, tex_seed, u, v, cs);
                 dq.at(x, y, 0) =
                     float(prof[0] * r.basis[0] + prof[1] * r.basis[1] + prof[2] * r.basis[2]);
             }
         });
         write_png16((fs::path(o.out_dir) / (stem + ".png")).string(), W, H, px, o.bits);
         write_exr((fs::path(o.out_dir) / "truth" / ("dq_" + stem + ".exr")).string(), dq);
-
-        // Pressure: a blob under the pad near the grid centre, scaled to the force.
-        PressureGrid shape;
-        double cx = 1.5 + 0.3 * (2 * uniform(o.seed, 2000 + i, 0) - 1);
-        double cy = 1.5 + 0.3 * (2 * uniform(o.seed, 2000 + i, 1) - 1);
-        for (int r = 0; r < kPressureGridSize; ++r)
-            for (int k = 0; k < kPressureGridSize; ++k)
-                shape.pressure_kpa[r][k] =
-                    std::exp(-0.5 * ((k - cx) * (k - cx) + (r - cy) * (r - cy)));
-        PressureGrid grid = pressure_for_force(shape, force);
         write_text_file((fs::path(o.out_dir) / "pressure" / (stem + ".csv")).string(),
                         format_pressure_csv(grid));
-        ContactForce cf = force_from_pressure(grid);
-        char line[160];
-        std::snprintf(line, sizeof line, "%s.png,%.9g,%.4f,%.4f\n", stem.c_str(), force,
-                      cf.cop_x_mm, cf.cop_y_mm);
+
+        char line[200];
+        std::snprintf(line, sizeof line, "%s.png,%.9g,%.4f,%.4f", stem.c_str(), force, cop_x,
+                      cop_y);
         csv << line;
+        if (o.vary_spread) {
+            std::snprintf(line, sizeof line, ",%.4f", cf.spread_mm);
+            csv << line;
+        }
+        if (o.vary_dip) {
+            std::snprintf(line, sizeof line, ",%.4f", dip);
+            csv << line;
+        }
+        csv << "\n";
         truth["examples"].push_back(
             {{"image", stem + ".png"},
              {"force_n", force},
              {"exposure_gain", gain},
+             {"contact",
+              {{"cop_mm", {cop_x, cop_y}},
+               {"spread_mm", cf.spread_mm},
+               {"dip_deg", dip},
+               {"pattern_shift_units", {cs.du, cs.dv}},
+               {"pattern_width_factor", cs.w}}},
              {"warp", {{"rotation_rad", theta}, {"translation_px", {tx, ty}}}},
              {"dq", "truth/dq_" + stem + ".exr"}});
     }

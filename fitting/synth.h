@@ -26,6 +26,10 @@ struct SynthOptions {
     double jitter_px = 0;  // finger motion between shots: translation up to ±PX, small rotation
     double drift = 0;      // exposure drift: gain in 1 ± FRACTION per shot
     int bits = 16;         // PNG bit depth, 8 or 16
+    // Contact state varied per example (`--vary cop,spread,dip`, docs/synth.md "Contact
+    // state"): the true blood change then moves with the centre of pressure, narrows as the
+    // contact sharpens and shifts with DIP flexion. All off: the force-only capture.
+    bool vary_cop = false, vary_spread = false, vary_dip = false;
     /// Called before each stage ("truth", then example i of count) for progress; may be empty.
     std::function<void(int done, int total, const std::string& stage)> progress;
 };
@@ -38,6 +42,18 @@ Rgb synth_subject_sigma_h(int subject);
 /// The forces of a set of `count` examples: 0 and then max·(i/(count−1))^1.5, so there are
 /// more examples at low force where the appearance changes fastest.
 double synth_force(int i, int count, double max_force_n);
+
+/// The generating model's contact constants (docs/synth.md, "Contact state"), in finger units
+/// (1 unit ≈ 10 mm: the finger's half-width 0.78 units ≈ 8 mm).
+constexpr double kSynthCopGain = 0.04;       // pattern shift, units per mm of CoP
+constexpr double kSynthDipGain = 0.005;      // pattern shift toward the knuckle, units per degree
+constexpr double kSynthNominalSpreadMm = 4;  // the spread at which the patterns have their width
+constexpr double kSynthNominalDipDeg = 10;   // the DIP flexion at which they sit where they do
+constexpr double kSynthForceScaleN = 2.5;    // the force over which the first pattern saturates
+
+/// Parses "cop,spread,dip" (any subset, comma-separated) into the options' vary flags.
+/// Throws UsageError naming an unknown entry.
+void parse_synth_vary(const std::string& list, SynthOptions& options);
 
 /// Writes the example set: ex00.png.., forces.csv, pressure/exNN.csv (4×4 kPa grids
 /// consistent with the forces), mask.png, truth.json, truth/dq_exNN.exr (true Δq in the

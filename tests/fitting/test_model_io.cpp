@@ -32,7 +32,7 @@ TEST(ModelIo, RoundTripsThroughTheFolder) {
         EXPECT_EQ(m.coefficients(f), fit.model.coefficients(f)) << f;
     auto j = nlohmann::json::parse(blanch::read_text_file(out + "/model.json"));
     EXPECT_EQ(j["format"], "blanch-fingertip-model");
-    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["version"], blanch::fitting::kModelVersion);
     EXPECT_EQ(j["log_base"], "e");
     EXPECT_EQ(j["examples"].size(), 10u);
 }

@@ -1,0 +1,331 @@
+// The appearance model over contact state (issue 14): the N-D polyharmonic spline (exact at
+// λ = 0, the force spline over force alone), its closed-form leave-one-out residuals against
+// brute-force refits, the pressure grid's CoP and spread against their closed forms, and on
+// synthetic captures: a capture varying the CoP gets a contact-state model whose leave-one-out
+// error beats the force-only model at every off-centre example and whose metric recovers the
+// generating length scales within a factor of 2; a force-only capture gets today's model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "fitting/contact_metric.h"
+#include "fitting/contact_spline.h"
+#include "fitting/example_set.h"
+#include "fitting/fit.h"
+#include "fitting/model.h"
+#include "fitting/pressure.h"
+#include "fitting/spline.h"
+#include "synth_fixture.h"
+
+using namespace blanch;
+using namespace blanch::fitting;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<double> kForces = {0, 0.41, 1.15, 2.12, 3.26, 4.55, 5.99, 7.55, 9.22, 11};
+
+/// A smooth test function of (force, cop_x, cop_y), one per component.
+Coefficients field(const std::vector<double>& x) {
+    double f = x[0], cx = x.size() > 1 ? x[1] : 0, cy = x.size() > 2 ? x[2] : 0;
+    double a = 1 - std::exp(-f / 2.5);
+    return {-3 * a * std::exp(-0.02 * (cx - 1) * (cx - 1)), a * (0.3 * cy + 0.1 * cx),
+            0.5 * std::sin(0.3 * f) + 0.05 * cx * cy, 0.01 * f * f};
+}
+
+std::vector<std::vector<double>> scattered(int n, int d) {
+    std::vector<std::vector<double>> x;
+    for (int i = 0; i < n; ++i) {
+        std::vector<double> p = {i == 0 ? 0.0 : 11.0 * std::pow(double(i) / (n - 1), 1.5)};
+        for (int k = 1; k < d; ++k) p.push_back(4 * std::sin(1.7 * i * k + 0.3 * k));
+        x.push_back(p);
+    }
+    return x;
+}
+
+/// The learned ratio s_a / s_b within a factor of 2 of the generating one.
+void expect_scale_ratio(const ContactSpline& c, const nlohmann::json& truth, ContactDim a,
+                        ContactDim b) {
+    const auto& ls = truth["contact"]["length_scales"];
+    auto at = [&](ContactDim d) {
+        for (size_t k = 0; k < c.dims.size(); ++k)
+            if (c.dims[k] == d) return c.scales[k];
+        ADD_FAILURE() << contact_dim_name(d) << " not among the model's dimensions";
+        return 1.0;
+    };
+    double generating =
+        ls[contact_dim_name(a)].get<double>() / ls[contact_dim_name(b)].get<double>();
+    double learned = at(a) / at(b);
+    EXPECT_LT(learned, 2 * generating) << contact_dim_name(a) << " / " << contact_dim_name(b);
+    EXPECT_GT(learned, 0.5 * generating) << contact_dim_name(a) << " / " << contact_dim_name(b);
+}
+
+SynthOptions contact_synth(bool cop) {
+    SynthOptions o;
+    o.width = o.height = 128;
+    o.count = 30;
+    o.seed = 3;
+    o.vary_cop = cop;
+    return o;
+}
+
+}  // namespace
+
+TEST(ContactSpline, OverForceAloneIsTheForceSplineToFloatPrecision) {
+    std::vector<std::vector<double>> x;
+    std::vector<Coefficients> y;
+    for (double f : kForces) {
+        x.push_back({f});
+        y.push_back(field({f}));
+    }
+    for (double scale : {1.0, 0.37, 8.0}) {
+        ContactSpline c = ContactSpline::fit({ContactDim::Force}, x, y, {scale}, 0.0);
+        for (int k = 0; k < kComponents; ++k) {
+            std::vector<double> yk;
+            for (const Coefficients& v : y) yk.push_back(v[k]);
+            PolyharmonicSpline s = PolyharmonicSpline::fit(kForces, yk);
+            for (double f = -1; f < 13; f += 0.1) {
+                double a = c(std::vector<double>{f})[k], b = s(f);
+                EXPECT_NEAR(a, b, 1e-6 * (1 + std::abs(b))) << "scale " << scale << " at " << f;
+                EXPECT_EQ(float(a), float(b)) << "scale " << scale << " at " << f << " N";
+            }
+        }
+    }
+}
+
+TEST(ContactSpline, InterpolatesExactlyAtLambdaZeroAndIsZeroAtTheReference) {
+    auto x = scattered(20, 3);
+    std::vector<Coefficients> y;
+    for (const auto& p : x) y.push_back(field(p));
+    ContactSpline c = ContactSpline::fit({ContactDim::Force, ContactDim::CopX, ContactDim::CopY}, x,
+                                         y, {1.0, 2.0, 1.5}, 0.0);
+    for (size_t i = 0; i < x.size(); ++i)
+        for (int k = 0; k < kComponents; ++k)
+            EXPECT_NEAR(c.evaluate_unclamped(x[i])[k], y[i][k], 1e-9 * (1 + std::abs(y[i][k])));
+    // No contact, no change, wherever the CoP is.
+    EXPECT_EQ(c(std::vector<double>{0.0, 3.0, -2.0}), Coefficients{});
+    // With λ > 0 it smooths: no longer exact.
+    ContactSpline r = ContactSpline::fit({ContactDim::Force, ContactDim::CopX, ContactDim::CopY}, x,
+                                         y, {1.0, 2.0, 1.5}, 10.0);
+    double worst = 0;
+    for (size_t i = 1; i < x.size(); ++i)
+        worst = std::max(worst, std::abs(r.evaluate_unclamped(x[i])[0] - y[i][0]));
+    EXPECT_GT(worst, 1e-4);
+}
+
+TEST(ContactSpline, ClosedFormLeaveOneOutEqualsRefittingWithoutTheExample) {
+    auto x = scattered(16, 3);
+    std::vector<Coefficients> y;
+    for (const auto& p : x) y.push_back(field(p));
+    const std::vector<ContactDim> dims = {ContactDim::Force, ContactDim::CopX, ContactDim::CopY};
+    for (double lambda : {0.0, 0.5}) {
+        std::vector<double> loo = contact_loo_errors(x, y, {1.0, 3.0, 2.0}, lambda);
+        EXPECT_EQ(loo[0], 0.0);  // the reference is never left out
+        for (size_t i = 1; i < x.size(); ++i) {
+            auto xs = x;
+            auto ys = y;
+            xs.erase(xs.begin() + long(i));
+            ys.erase(ys.begin() + long(i));
+            ContactSpline c = ContactSpline::fit(dims, xs, ys, {1.0, 3.0, 2.0}, lambda);
+            Coefficients p = c.evaluate_unclamped(x[i]);
+            double e2 = 0;
+            for (int k = 0; k < kComponents; ++k) e2 += (p[k] - y[i][k]) * (p[k] - y[i][k]);
+            EXPECT_NEAR(loo[i], e2, 1e-8 * (1 + e2)) << "example " << i << " lambda " << lambda;
+        }
+    }
+}
+
+TEST(ContactPressure, SpreadAndCopMatchTheClosedForm) {
+    const double p = kTaxelPitchMm;
+    PressureGrid one;
+    one.pressure_kpa[1][2] = 50;
+    ContactForce f1 = force_from_pressure(one);
+    EXPECT_NEAR(f1.cop_x_mm, 0.5 * p, 1e-12);
+    EXPECT_NEAR(f1.cop_y_mm, -0.5 * p, 1e-12);
+    EXPECT_NEAR(f1.spread_mm, 0.0, 1e-12);  // one taxel: a point contact
+    PressureGrid two;                       // two equal neighbours: each half a pitch from the CoP
+    two.pressure_kpa[2][0] = two.pressure_kpa[2][1] = 20;
+    ContactForce f2 = force_from_pressure(two);
+    EXPECT_NEAR(f2.cop_x_mm, -1.0 * p, 1e-12);
+    EXPECT_NEAR(f2.spread_mm, 0.5 * p, 1e-12);
+    PressureGrid flat;  // uniform: per axis the variance of {-1.5, -.5, .5, 1.5} pitches, 1.25
+    for (auto& row : flat.pressure_kpa) row.fill(7);
+    EXPECT_NEAR(force_from_pressure(flat).spread_mm, std::sqrt(2.5) * p, 1e-12);
+    PressureGrid corners;  // 3:1 on opposite corners
+    corners.pressure_kpa[0][0] = 30;
+    corners.pressure_kpa[3][3] = 10;
+    ContactForce fc = force_from_pressure(corners);
+    const double diag = 3 * std::sqrt(2.0) * p;  // corner to corner
+    EXPECT_NEAR(fc.cop_x_mm, (-1.5 * 30 + 1.5 * 10) / 40 * p, 1e-12);
+    EXPECT_NEAR(fc.spread_mm, diag * std::sqrt(0.75 * 0.25), 1e-9);
+}
+
+TEST(ContactPressure, ForcesCsvContactColumnsAreReadAndChecked) {
+    std::string dir = fixture::synth_set("contact_cop", contact_synth(true));
+    ExampleSet from_csv = read_example_set(dir, ForceSource::Csv);
+    ExampleSet from_grids = read_example_set(dir, ForceSource::Pressure);
+    ASSERT_EQ(from_csv.examples.size(), from_grids.examples.size());
+    for (size_t i = 0; i < from_csv.examples.size(); ++i) {
+        const Example &a = from_csv.examples[i], &b = from_grids.examples[i];
+        // The grids give the spread too; a set varying only the CoP does not list it.
+        EXPECT_TRUE(a.has_cop && !a.has_spread && b.has_spread);
+        EXPECT_GT(b.spread_mm, i == 0 ? -1.0 : 1.0);
+        EXPECT_NEAR(a.cop_x_mm, b.cop_x_mm, 1e-3);
+        EXPECT_NEAR(a.cop_y_mm, b.cop_y_mm, 1e-3);
+    }
+    // Out of range or half a CoP: an error naming the file and line.
+    fs::path bad = fixture::scratch_dir() / "contact_bad";
+    fs::remove_all(bad);
+    fs::copy(dir, bad, fs::copy_options::recursive);
+    const std::string csv = (bad / "forces.csv").string();
+    blanch::write_text_file(csv,
+                            "image,force_n,cop_x_mm,cop_y_mm\nex00.png,0,0,0\n"
+                            "ex01.png,1,0,35\n");
+    try {
+        read_example_set(bad.string(), ForceSource::Csv);
+        FAIL() << "cop 35 mm accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), csv);
+        EXPECT_EQ(e.line(), 3);
+    }
+    blanch::write_text_file(csv, "image,force_n,cop_x_mm\nex00.png,0,0\nex01.png,1,2\n");
+    EXPECT_THROW(read_example_set(bad.string(), ForceSource::Csv), InputError);
+    blanch::write_text_file(csv, "image,force_n,dip_deg\nex00.png,0,0\nex01.png,1,200\n");
+    EXPECT_THROW(read_example_set(bad.string(), ForceSource::Csv), InputError);
+}
+
+TEST(ContactModel, VaryingCopBeatsForceOnlyAtEveryOffCentreExampleAndRecoversTheScales) {
+    std::string dir = fixture::synth_set("contact_cop", contact_synth(true));
+    FitOptions o;
+    o.resolution = 128;
+    PreparedSet ps = prepare_examples(read_example_set(dir), o);
+    FitResult fit = fit_model(ps, o);
+    ASSERT_TRUE(fit.model.contact.has_value());
+    const ContactSpline& c = fit.model.contact->spline;
+    ASSERT_EQ(c.dims.size(), 3u);
+    EXPECT_EQ(c.dims[1], ContactDim::CopX);
+    EXPECT_EQ(c.dims[2], ContactDim::CopY);
+
+    // Per example, the closed-form leave-one-out error of both models.
+    ContactPoints cp = contact_points(ps.set, fit.used);
+    std::vector<Coefficients> y;
+    for (const ExampleRecord& e : fit.model.examples) {
+        Coefficients v{};
+        for (int k = 0; k < kComponents; ++k) v[k] = e.coefficients[k];
+        y.push_back(v);
+    }
+    std::vector<std::vector<double>> x1;
+    for (const auto& p : cp.x) x1.push_back({p[0]});
+    std::vector<double> contact = contact_loo_errors(cp.x, y, c.scales, c.lambda, c.gate_n);
+    std::vector<double> force_only = contact_loo_errors(x1, y, {1.0}, 0.0);
+    int off_centre = 0;
+    for (size_t i = 1; i < cp.x.size(); ++i) {
+        if (std::hypot(cp.x[i][1], cp.x[i][2]) < 1.0) continue;  // within 1 mm of the centre
+        ++off_centre;
+        EXPECT_LT(contact[i], force_only[i])
+            << "example " << i << " at " << cp.x[i][0] << " N, cop (" << cp.x[i][1] << ", "
+            << cp.x[i][2] << ") mm";
+    }
+    EXPECT_GT(off_centre, 20);
+
+    // The learned scales against the generating ones (truth.json). A metric is defined up to a
+    // common factor (contact_metric.h), and the force enters the generating model through
+    // saturating profiles, not a length, so the scales are compared as ratios between the
+    // contact dimensions: here cop_x to cop_y (the distal whitening's widths across and along).
+    auto truth = nlohmann::json::parse(blanch::read_text_file(dir + "/truth.json"));
+    expect_scale_ratio(c, truth, ContactDim::CopX, ContactDim::CopY);
+    // Rendering at a contact state: the spline, not the force spline; absent fields default.
+    ContactState s;
+    s.force_n = 8;
+    s.cop_mm = {3, -2};
+    s.fields = kContactForce | kContactCop;
+    auto yc = fit.model.coefficients(s);
+    auto yf = fit.model.coefficients(8.0);
+    EXPECT_NE(yc, yf);
+    ContactState zero;
+    zero.cop_mm = {3, -2};
+    zero.fields = kContactCop;
+    EXPECT_EQ(fit.model.coefficients(zero), (std::array<float, kMaxComponents>{}));
+
+    // model.json keeps it (version 2); the loaded model evaluates the same.
+    std::string out = (fixture::scratch_dir() / "contact_model").string();
+    save_model(fit.model, out);
+    FingertipModel m = load_model(out);
+    ASSERT_TRUE(m.contact.has_value());
+    EXPECT_EQ(m.contact->spline.dims, c.dims);
+    EXPECT_EQ(m.coefficients(s), yc);
+}
+
+/// The force-only synthetic capture with a forces.csv of image,force_n alone.
+std::string force_only_set() {
+    std::string made = fixture::synth_set("contact_force_only", contact_synth(false));
+    fs::path dir = fixture::scratch_dir() / "contact_force_only_csv";
+    if (!fs::exists(dir)) {
+        fs::copy(made, dir, fs::copy_options::recursive);
+        ExampleSet set = read_example_set(made, ForceSource::Csv);
+        std::string csv = "image,force_n\n";
+        char line[96];
+        for (const Example& e : set.examples) {
+            std::snprintf(line, sizeof line, "%s,%.9g\n", e.image_name.c_str(), e.force_n);
+            csv += line;
+        }
+        blanch::write_text_file((dir / "forces.csv").string(), csv);
+    }
+    return dir.string();
+}
+
+TEST(ContactModel, VaryingDipRecoversItsScaleAgainstTheCops) {
+    // DIP flexion and the CoP along the pad shift the same pattern along the finger, by
+    // kSynthDipGain per degree and kSynthCopGain per mm: their scales' ratio is the gains'.
+    SynthOptions so = contact_synth(true);
+    so.vary_dip = true;
+    std::string dir = fixture::synth_set("contact_cop_dip", so);
+    FitOptions o;
+    o.resolution = 128;
+    FitResult fit = fit_model(prepare_examples(read_example_set(dir), o), o);
+    ASSERT_TRUE(fit.model.contact.has_value());
+    auto truth = nlohmann::json::parse(blanch::read_text_file(dir + "/truth.json"));
+    expect_scale_ratio(fit.model.contact->spline, truth, ContactDim::Dip, ContactDim::CopY);
+    EXPECT_LT(fit.model.contact->loo, 0.1 * fit.model.contact->force_only_loo);
+}
+
+TEST(ContactModel, ForceOnlyCaptureGivesTodaysModel) {
+    std::string dir = force_only_set();
+    FitOptions o;
+    o.resolution = 64;
+    PreparedSet ps = prepare_examples(read_example_set(dir), o);
+    FitResult with = fit_model(ps, o);
+    o.contact_state = false;
+    FitResult without = fit_model(ps, o);
+    EXPECT_FALSE(with.model.contact.has_value());
+    for (double f = -1; f < 13; f += 0.25) {
+        EXPECT_EQ(with.model.coefficients(f), without.model.coefficients(f)) << f;
+        ContactState s;
+        s.force_n = f;
+        s.cop_mm = {2, 2};
+        s.fields = kContactForce | kContactCop;
+        EXPECT_EQ(with.model.coefficients(s), without.model.coefficients(f)) << f;
+    }
+}
+
+TEST(ContactModel, VersionOneModelFilesStillLoad) {
+    std::string dir = force_only_set();
+    FitOptions o;
+    o.resolution = 64;
+    FitResult fit = fit_model(prepare_examples(read_example_set(dir), o), o);
+    std::string out = (fixture::scratch_dir() / "contact_v1").string();
+    save_model(fit.model, out);
+    auto j = nlohmann::json::parse(blanch::read_text_file(out + "/model.json"));
+    j["version"] = 1;
+    blanch::write_text_file(out + "/model.json", j.dump(2));
+    FingertipModel m = load_model(out);
+    EXPECT_FALSE(m.contact.has_value());
+    EXPECT_EQ(m.coefficients(6.0), fit.model.coefficients(6.0));
+    j["version"] = 3;
+    blanch::write_text_file(out + "/model.json", j.dump(2));
+    EXPECT_THROW(load_model(out), InputError);
+}
