@@ -78,7 +78,8 @@ std::unique_ptr<Material> create_skin(const Params& p, const MaterialContext& ct
         throw std::logic_error("skin material created without its resources");
     auto model = ctx.skin->model(model_dir);
     auto tex = ctx.skin->textures(model_dir, *ctx.asset, resolution, stia, base);
-    return std::make_unique<SkinMaterial>(tex, finger_coefficients(*model, ctx.forces), sp);
+    return std::make_unique<SkinMaterial>(
+        tex, finger_coefficients(*model, ctx.forces, ctx.contacts), sp);
 }
 
 }  // namespace

@@ -22,7 +22,10 @@ struct MaterialContext {
     const GltfAsset* asset = nullptr;    // for the skin's bake
     SkinResources* skin = nullptr;       // per-job cache of models and baked textures
     FingerForces forces{};               // newtons per finger, this frame
-    std::string mode_override;           // skin mode from the command line, or empty
+    // Per finger the rest of the contact state (CoP, spread, DIP where given; the job's
+    // "forces" contact form): the skin evaluates its model at (forces[f], contacts[f]).
+    FingerContacts contacts{};
+    std::string mode_override;  // skin mode from the command line, or empty
 };
 
 std::unique_ptr<Material> create_material(const Params& p, const MaterialContext& ctx);

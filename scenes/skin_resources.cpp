@@ -59,4 +59,16 @@ FingerCoefficients finger_coefficients(const fitting::FingertipModel& model,
     return y;
 }
 
+FingerCoefficients finger_coefficients(const fitting::FingertipModel& model,
+                                       const FingerForces& forces, const FingerContacts& contacts) {
+    FingerCoefficients y{};
+    for (size_t f = 0; f < forces.size(); ++f) {
+        ContactState c = contacts[f];
+        c.force_n = forces[f];
+        auto v = model.coefficients(c);
+        for (size_t k = 0; k < 4; ++k) y[f][k] = v[k];
+    }
+    return y;
+}
+
 }  // namespace blanch

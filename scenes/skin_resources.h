@@ -34,5 +34,10 @@ class SkinResources {
 /// y[finger] from the model's splines at each finger's force (once per frame).
 FingerCoefficients finger_coefficients(const fitting::FingertipModel& model,
                                        const FingerForces& forces);
+/// y[finger] at each finger's full contact state (once per finger per frame, never per
+/// sample): force forces[f], and CoP, spread and DIP from contacts[f] where given. A model
+/// without a contact spline uses the force alone.
+FingerCoefficients finger_coefficients(const fitting::FingertipModel& model,
+                                       const FingerForces& forces, const FingerContacts& contacts);
 
 }  // namespace blanch

@@ -4,9 +4,12 @@
 // given both ways is an error; `--force index=8` stays the shorthand for {"force_n": 8}.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "scenes/force_trace.h"
 #include "scenes/job.h"
+#include "scenes/skin_resources.h"
 
 using namespace blanch;
 
@@ -140,4 +143,52 @@ TEST(ContactJob, BadContactFormNamesTheLine) {
     EXPECT_THROW(
         parse_job(R"({"scene": "a.glb", "forces": {"index": {"spread": 2}}})", "j.json", ""),
         InputError);
+}
+
+TEST(ContactSkin, CoefficientsComeFromTheFullContactStateOncePerFinger) {
+    // A model whose contact spline depends on the CoP: y_0 = F (1 + 0.1 cop_x).
+    fitting::FingertipModel m;
+    m.components = 4;
+    std::vector<std::vector<double>> x;
+    std::vector<fitting::Coefficients> y;
+    for (int i = 0; i < 12; ++i) {
+        double f = i == 0 ? 0.0 : 0.8 * i, cx = i == 0 ? 0.0 : 3 * std::sin(1.3 * i);
+        double cy = i == 0 ? 0.0 : 2 * std::cos(0.7 * i);
+        x.push_back({f, cx, cy});
+        y.push_back({f * (1 + 0.1 * cx), 0, 0, 0});
+    }
+    std::vector<double> fx, fy;
+    for (size_t i = 0; i < x.size(); ++i) fx.push_back(x[i][0]), fy.push_back(y[i][0]);
+    m.splines[0] = fitting::PolyharmonicSpline::fit(fx, fy);
+    for (int k = 1; k < 4; ++k)
+        m.splines[k] = fitting::PolyharmonicSpline::fit(fx, std::vector<double>(fx.size(), 0.0));
+    fitting::ContactModel cm;
+    cm.spline = fitting::ContactSpline::fit(
+        {fitting::ContactDim::Force, fitting::ContactDim::CopX, fitting::ContactDim::CopY}, x, y,
+        {1.0, 1.0, 1.0}, 0.0);
+    m.contact = cm;
+
+    FingerForces forces{};
+    forces[2] = 4.0;
+    FingerContacts contacts{};
+    contacts[2].cop_mm = {2.0, 0.0};
+    contacts[2].fields = kContactCop;
+    FingerCoefficients with = finger_coefficients(m, forces, contacts);
+    // The contact spline at (4 N, cop (2, 0) mm), not the force spline at 4 N.
+    const fitting::ContactSpline& cs = m.contact->spline;
+    EXPECT_EQ(with[2][0], float(cs(std::vector<double>{4.0, 2.0, 0.0})[0]));
+    EXPECT_NE(with[2][0], float(m.splines[0](4.0)));
+    contacts[2].cop_mm = {-2.0, 0.0};
+    FingerCoefficients other = finger_coefficients(m, forces, contacts);
+    EXPECT_GT(with[2][0], other[2][0] + 1.0);  // y_0 = F (1 + 0.1 cop_x): 4.8 against 3.2
+    // Without a CoP the state takes the examples' mean; without a contact spline, force only.
+    FingerCoefficients plain = finger_coefficients(m, forces, FingerContacts{});
+    EXPECT_EQ(plain[2][0], float(cs(std::vector<double>{4.0, cs.defaults[1], cs.defaults[2]})[0]));
+    fitting::FingertipModel force_only = m;
+    force_only.contact.reset();
+    EXPECT_EQ(finger_coefficients(force_only, forces, contacts)[2][0], float(m.splines[0](4.0)));
+    EXPECT_EQ(with[0], (std::array<float, kComponents>{}));  // no force, no change
+    // The force of `forces` wins over a contact's own (the trace's filtered force per frame).
+    contacts[2].force_n = 9;
+    EXPECT_EQ(finger_coefficients(m, forces, contacts)[2], other[2]);
 }

@@ -1,0 +1,72 @@
+// The asymmetric viscosity filter on PCA coordinates (issue 14): a step up from rest follows
+// y*(1 − exp(−t/τ_blanch)) and a step down to rest y₀ exp(−t/τ_refill), at every record and
+// at any record rate; refill is slower than blanching.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenes/coefficient_filter.h"
+
+using namespace blanch;
+
+namespace {
+
+/// Records at `rate_hz` over `duration_s`: the targets are `before` at t = 0 and `after` from
+/// the first step on (finger 2, the middle).
+std::vector<FingerModelCoefficients> step(double rate_hz, double duration_s,
+                                          const std::array<double, kComponents>& before,
+                                          const std::array<double, kComponents>& after,
+                                          std::vector<double>* times) {
+    std::vector<FingerModelCoefficients> targets;
+    int n = int(std::lround(duration_s * rate_hz));
+    for (int i = 0; i <= n; ++i) {
+        FingerModelCoefficients t{};
+        t[2] = i == 0 ? before : after;
+        targets.push_back(t);
+        times->push_back(i / rate_hz);
+    }
+    return targets;
+}
+
+const std::array<double, kComponents> kPressed = {2.5, -0.6, 0.2, 0.05};
+
+}  // namespace
+
+TEST(CoefficientFilter, StepUpIsTheBlanchingExponentialAtAnyRate) {
+    for (double rate : {100.0, 1000.0, 37.0}) {
+        std::vector<double> t;
+        auto targets = step(rate, 2.0, {}, kPressed, &t);
+        auto y = filter_coefficients(targets, t);
+        for (size_t i = 0; i < t.size(); ++i)
+            for (int k = 0; k < kComponents; ++k) {
+                double expected = kPressed[k] * (1 - std::exp(-t[i] / kTauBlanchS));
+                EXPECT_NEAR(y[i][2][k], expected, 1e-12) << rate << " Hz, t = " << t[i];
+            }
+        EXPECT_EQ(y.back()[1], (std::array<double, kComponents>{}));  // other fingers at rest
+    }
+}
+
+TEST(CoefficientFilter, StepDownIsTheRefillExponentialAtAnyRate) {
+    for (double rate : {100.0, 1000.0, 37.0}) {
+        std::vector<double> t;
+        auto targets = step(rate, 3.0, kPressed, {}, &t);
+        auto y = filter_coefficients(targets, t);
+        for (size_t i = 0; i < t.size(); ++i)
+            for (int k = 0; k < kComponents; ++k) {
+                double expected = kPressed[k] * std::exp(-t[i] / kTauRefillS);
+                EXPECT_NEAR(y[i][2][k], expected, 1e-12) << rate << " Hz, t = " << t[i];
+            }
+    }
+}
+
+TEST(CoefficientFilter, RefillIsSlowerThanBlanchingAndTheTimesAreTheDocumentedOnes) {
+    EXPECT_NEAR(kTauBlanchS, -0.01 / std::log(0.95), 1e-3);  // the paper's blend
+    EXPECT_NEAR(3 * kTauRefillS, 2.0, 1e-12);                // capillary refill in 2 s = 3τ
+    EXPECT_GT(kTauRefillS, kTauBlanchS);
+    // Custom settings are used as given.
+    CoefficientFilterSettings s{0.1, 1.0};
+    auto up = coefficient_filter_step({}, kPressed, 0.1, s);
+    EXPECT_NEAR(up[0], kPressed[0] * (1 - std::exp(-1.0)), 1e-12);
+    auto down = coefficient_filter_step(kPressed, {}, 0.1, s);
+    EXPECT_NEAR(down[0], kPressed[0] * std::exp(-0.1), 1e-12);
+}
