@@ -102,6 +102,7 @@ HandModel build_hand_model(const GltfAsset& asset, const JointGains& gains) {
         normalize(pos("index-finger-phalanx-proximal") - pos("pinky-finger-phalanx-proximal"));
     Vec3 along = normalize(pos("middle-finger-phalanx-proximal") - hm.wrist_m);
     hm.palm_normal = normalize(cross(across, along));
+    hm.radial = across;
 
     auto kd = [&](double kp) {
         return gains.damping_ratio * 2.0 * std::sqrt(kp * gains.armature_kg_m2);

@@ -51,7 +51,8 @@ struct HandModel {
     std::array<Fingertip, 5> tips;
     std::vector<std::string> moving_bodies;  // WebXR names of the bodies with hinges
     Vec3 palm_normal;                        // direction the palm faces (world, unit)
-    Vec3 wrist_m;                            // wrist position
+    Vec3 radial;   // across the palm toward the thumb side (world at rest, unit)
+    Vec3 wrist_m;  // wrist position
     double armature_kg_m2 = 0;
 };
 

@@ -22,6 +22,18 @@ std::string trace_line(const SimSample& s) {
     for (size_t f = 0; f < kFingerNames.size(); ++f)
         l += std::string(f ? ", " : "") + "\"" + kFingerNames[f] +
              "\": " + num(s.forces_n[f], "%.6f");
+    l += "}, \"contact\": {";
+    for (size_t f = 0; f < kFingerNames.size(); ++f) {
+        // The force is in "forces" (a finger's force given twice is an error): here where and
+        // how it presses, and the DIP angle.
+        const ContactState& c = s.contact[f];
+        l += std::string(f ? ", " : "") + "\"" + kFingerNames[f] + "\": {";
+        if (c.has(kContactCop))
+            l += "\"cop_mm\": [" + num(c.cop_mm[0], "%.3f") + ", " + num(c.cop_mm[1], "%.3f") +
+                 "], ";
+        if (c.has(kContactSpread)) l += "\"spread_mm\": " + num(c.spread_mm, "%.3f") + ", ";
+        l += "\"dip_deg\": " + num(c.dip_deg, "%.3f") + "}";
+    }
     l += "}, \"joints\": {";
     bool first = true;
     for (const auto& [name, q] : s.pose) {

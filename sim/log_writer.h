@@ -1,5 +1,7 @@
 // The simulation log in the JSON Lines force-trace format (DESIGN.md "Contracts"; read by
-// scenes/force_trace.h): one record per line, {"t": s, "forces": {finger: N}, "joints":
+// scenes/force_trace.h): one record per line, {"t": s, "forces": {finger: N}, "contact":
+// {finger: {"cop_mm": [x, y], "spread_mm": s, "dip_deg": d}} (CoP and spread only while the
+// phalanx presses; sim/contact_probe.h), "joints":
 // {webxr-joint-name: [x, y, z, w]}, "object_pose": {"position_m": [x, y, z], "rotation":
 // [x, y, z, w]}}, after a header line {"object": {"shape": ..., sizes in mm}} that names the
 // held object (docs/traces.md). Fixed number formatting, joints in name order, so the

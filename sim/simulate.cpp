@@ -166,7 +166,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
         s.t_s = step % log_every == 0 ? double(step / log_every) / sc.rate_hz : t;
         s.grip_n = grip;
         s.forces_n = measured;
-        s.contact = probe.measure(w);
+        s.contact = probe.measure(w, hinge);
         std::vector<Quat> rel;
         for (size_t b = 0; b < moving_body.size(); ++b)
             rel.push_back((from_mj(d->xquat + 4 * parent_body[b]).conjugate() *

@@ -13,7 +13,7 @@
 #include "core/skinning.h"
 #include "scenes/fingers.h"
 #include "scenes/held_object.h"
-#include "sim/contact_state.h"
+#include "sim/contact_probe.h"
 #include "sim/hand_model.h"
 #include "sim/scenario.h"
 
@@ -40,11 +40,11 @@ struct SimSample {
     double t_s = 0;
     double grip_n = 0;
     FingerForces forces_n{};
-    Pose pose;                            // every joint of the asset (local rotations)
-    std::vector<double> hinge_rad;        // HandModel::hinges order
-    Vec3 object_m;                        // object centre
-    Quat object_rotation;                 // object orientation (local to world)
-    std::array<DigitContact, 5> contact;  // per distal phalanx: CoP, spread, DIP (contact_state.h)
+    Pose pose;                      // every joint of the asset (local rotations)
+    std::vector<double> hinge_rad;  // HandModel::hinges order
+    Vec3 object_m;                  // object centre
+    Quat object_rotation;           // object orientation (local to world)
+    FingerContacts contact{};       // per distal phalanx: CoP, spread, DIP (sim/contact_probe.h)
 };
 
 struct SimResult {

@@ -87,7 +87,8 @@ TEST(SimGrasp, RenderedFrameShowsTheObjectWhereTheSimulationPutIt) {
     write_trace(log.string(), r);
 
     Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
-    job.camera.reset();  // the grasp preset frames it
+    job.camera.reset();
+    job.camera_preset = CameraPreset::GraspSide;  // frames the object too
     job.render.width = 64;
     job.render.height = 48;
     job.render.spp = 1;
@@ -195,11 +196,12 @@ TEST(SimGrip, DropTestPlateauTracksEveryPressingDigitWithinTenPercent) {
 }
 
 TEST(SimGrip, GripRampPeaksComeWithTheRampAndThePlateauTracks) {
-    Scenario s = scenario("grip-ramp.json");  // 2 N, up to 7 N by 4 s, held to 6 s, back by 9 s
+    Scenario s = scenario("grip-ramp.json");  // 2 N, up to 14 N by 4 s, held to 6 s, back by 9 s
     SimResult r = simulate(s, hand_asset());
     FingerForces plateau = mean_over(r, 4.5, 6.0);
+    ASSERT_EQ(s.grip_at(4.0), s.grip_at(6.0));
     for (size_t d = 0; d < 5; ++d) {
-        const double target = 7.0 * s.shares[d];
+        const double target = s.grip_at(5.0) * s.shares[d];
         if (target == 0) continue;
         EXPECT_NEAR(plateau[d], target, 0.1 * target) << kFingerNames[d];
         double peak = -1, peak_t = 0;
@@ -211,6 +213,52 @@ TEST(SimGrip, GripRampPeaksComeWithTheRampAndThePlateauTracks) {
         EXPECT_LE(peak_t, 6.3) << kFingerNames[d] << " peaks during the release";
     }
     EXPECT_LT(object_drop_m(r), 0.005);
+}
+
+TEST(SimLog, ContactStateOfEachDistalPhalanxIsLoggedAndParses) {
+    Scenario s = scenario("grip-ramp.json");  // 2 N to 1 s, 14 N by 4 s
+    s.duration_s = 4.5;
+    SimResult r = simulate(s, hand_asset());
+    ForceTrace t = parse_trace(trace_text(r), "sim.jsonl", joint_names(hand_asset()));
+    ASSERT_EQ(t.records.size(), r.samples.size());
+    const char* dip[] = {"thumb-ip", "index-dip", "middle-dip", "ring-dip", "pinky-dip"};
+    std::array<size_t, 5> hinge{};
+    for (size_t f = 0; f < 5; ++f)
+        hinge[f] = size_t(std::find(r.hinge_names.begin(), r.hinge_names.end(), dip[f]) -
+                          r.hinge_names.begin());
+    auto mean_spread = [&](size_t f, double t0, double t1) {
+        double sum = 0;
+        int n = 0;
+        for (const TraceRecord& x : t.records)
+            if (x.time_s >= t0 && x.time_s <= t1 && x.contacts[f].has(kContactSpread))
+                sum += x.contacts[f].spread_mm, ++n;
+        return n ? sum / n : -1.0;
+    };
+    for (size_t i = 0; i < t.records.size(); ++i) {
+        const TraceRecord& x = t.records[i];
+        for (size_t f = 0; f < 5; ++f) {
+            const ContactState& c = x.contacts[f];
+            ASSERT_TRUE(c.has(kContactDip)) << i << " " << f;
+            // The DIP angle is the simulation's hinge, in degrees.
+            EXPECT_NEAR(c.dip_deg, r.samples[i].hinge_rad[hinge[f]] * 180 / 3.14159265358979, 2e-3);
+            EXPECT_EQ(c.force_n, x.forces_n[f]);
+            // CoP and spread exactly while the phalanx presses.
+            EXPECT_EQ(c.has(kContactCop), r.samples[i].forces_n[f] > 0) << i << " " << f;
+            if (c.has(kContactCop)) {
+                EXPECT_LT(std::abs(c.cop_mm[0]), 15) << "CoP off the pad, digit " << f;
+                EXPECT_LT(std::abs(c.cop_mm[1]), 15) << "CoP off the pad, digit " << f;
+                EXPECT_GT(c.spread_mm, 0);
+            }
+        }
+    }
+    // Hertz: a pad pressed harder penetrates deeper and spreads wider (2 N against 14 N grip).
+    for (size_t f : {0, 1, 2, 3}) {
+        double lo = mean_spread(f, 0.5, 1.0), hi = mean_spread(f, 4.0, 4.5);
+        std::printf("%s spread %.2f mm at grip 2 N, %.2f mm at 14 N\n", kFingerNames[f], lo, hi);
+        EXPECT_GT(lo, 0) << kFingerNames[f];
+        EXPECT_GT(hi, lo) << kFingerNames[f];
+    }
+    EXPECT_FALSE(t.records.back().contacts[4].has(kContactCop)) << "the pinky does not touch";
 }
 
 }  // namespace blanch::sim

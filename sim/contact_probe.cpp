@@ -1,5 +1,5 @@
-// Per-phalanx contact state from MuJoCo contacts; see contact_state.h.
-#include "sim/contact_state.h"
+// Per-phalanx contact state from MuJoCo contacts; see contact_probe.h.
+#include "sim/contact_probe.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,23 +22,27 @@ ContactProbe::ContactProbe(const HandModel& hand, const World& world) : hand_(ha
         geom_[size_t(f)] = world.id(mjOBJ_GEOM, tip.geom);
         const std::string dip = f == 0 ? "thumb-ip" : std::string(kFingerNames[f]) + "-dip";
         Vec3 axis(1, 0, 0);
-        for (const Hinge& h : hand.hinges)
-            if (h.name == dip) axis = h.axis;
-        dip_qpos_[size_t(f)] = world.m()->jnt_qposadr[world.id(mjOBJ_JOINT, dip)];
+        for (size_t h = 0; h < hand.hinges.size(); ++h)
+            if (hand.hinges[h].name == dip) {
+                axis = hand.hinges[h].axis;
+                dip_hinge_[size_t(f)] = h;
+            }
         // Body frames are world-aligned at rest, so the hinge's rest world axis is its body
         // axis. x: the flexion axis made tangent to the pad; y = z x x (toward the tip).
         const Vec3 n = normalize(tip.normal_local);
         Vec3 x = axis - n * dot(axis, n);
         x = length(x) > 1e-6f ? normalize(x) : normalize(cross(n, Vec3(0, 1, 0)));
+        if (dot(x, hand.radial) < 0) x = -x;  // toward the radial (thumb) side
         axis_x_[size_t(f)] = x;
         axis_y_[size_t(f)] = cross(n, x);
     }
 }
 
-std::array<DigitContact, 5> ContactProbe::measure(const World& world) const {
+FingerContacts ContactProbe::measure(const World& world,
+                                     const std::vector<double>& hinge_rad) const {
     const mjModel* m = world.m();
     const mjData* d = world.d();
-    std::array<DigitContact, 5> out;
+    FingerContacts out{};
     for (size_t f = 0; f < 5; ++f) {
         const int b = body_[f];
         const mjtNum* R = d->xmat + 9 * b;
@@ -58,7 +62,6 @@ std::array<DigitContact, 5> ContactProbe::measure(const World& world) const {
             bool mine = (con.geom1 == geom_[f] && con.geom2 == object_geom_) ||
                         (con.geom2 == geom_[f] && con.geom1 == object_geom_);
             if (!mine) continue;
-            out[f].touching = true;
             mjtNum fr[6];
             mj_contactForce(m, d, c, fr);
             const double fn = std::max(0.0, double(fr[0]));
@@ -75,14 +78,17 @@ std::array<DigitContact, 5> ContactProbe::measure(const World& world) const {
             hertz += fn * 0.4 * a_mm * a_mm;  // (a sqrt(2/5))^2
         }
         out[f].force_n = w;
+        out[f].fields = kContactForce | kContactDip;
         if (w > 0) {
             const double cx = sx / w, cy = sy / w;
-            out[f].cop_mm[0] = cx;
-            out[f].cop_mm[1] = cy;
+            out[f].cop_mm = {std::clamp(cx, -kMaxContactCopMm, kMaxContactCopMm),
+                             std::clamp(cy, -kMaxContactCopMm, kMaxContactCopMm)};
             const double var = std::max(0.0, sxx / w - cx * cx) + std::max(0.0, syy / w - cy * cy);
-            out[f].spread_mm = std::sqrt(var + hertz / w);
+            out[f].spread_mm = std::min(std::sqrt(var + hertz / w), kMaxContactSpreadMm);
+            out[f].fields |= kContactCop | kContactSpread;
         }
-        out[f].dip_deg = d->qpos[dip_qpos_[f]] * kRadToDeg;
+        out[f].dip_deg = std::clamp(hinge_rad.at(dip_hinge_[f]) * kRadToDeg, kMinContactDipDeg,
+                                    kMaxContactDipDeg);
     }
     return out;
 }
