@@ -76,7 +76,7 @@ CameraParams grasp_camera(CameraPreset preset, const GraspPoints& g, int width, 
     if (preset == CameraPreset::GraspNails) {
         // From beyond the fingertips, over the nails: the tips point at the camera and the
         // nails face it; the fingers run up the image toward the knuckles.
-        toward_eye = normalize(nail + bone * 0.6f);
+        toward_eye = normalize(nail + bone * 0.8f);
         up = orthogonal(-bone, toward_eye);
     } else {
         // Along the row of fingertips, from the index side (index minus pinky: the first
@@ -87,8 +87,10 @@ CameraParams grasp_camera(CameraPreset preset, const GraspPoints& g, int width, 
     }
     if (length(up) == 0) up = orthogonal(Vec3(0, 1, 0), toward_eye);
     if (length(up) == 0) up = orthogonal(Vec3(1, 0, 0), toward_eye);
+    // The nails view is a close-up of the fingertips (the object shows where it passes
+    // behind them); the side view frames the whole pinch, object included.
     std::vector<Vec3> pts = g.tips;
-    pts.insert(pts.end(), g.object.begin(), g.object.end());
+    if (preset == CameraPreset::GraspSide) pts.insert(pts.end(), g.object.begin(), g.object.end());
     Vec3 lo = pts[0], hi = pts[0];
     for (Vec3 p : pts) lo = min(lo, p), hi = max(hi, p);
     const Vec3 centre = (lo + hi) * 0.5f;

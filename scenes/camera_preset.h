@@ -1,10 +1,10 @@
 // Camera presets for grasps (issue 14; the paper's Figure 13 shows the pressed fingertips with
 // their nails toward the camera): a view framed on the fingertips of every pose of a sequence
-// and the held object, computed from the skeleton's tip joints, so a job need not know where a
-// simulation put the hand. "grasp-nails" looks at the distal phalanges' backs from beyond the
-// fingertips; "grasp-side" looks along the row of fingertips from the index side, the thumb
-// and the fingers pinching the object in profile. The distance is the smallest that keeps
-// every framed point inside a margin of the image.
+// (and, for the side view, the held object), computed from the skeleton's tip joints, so a job
+// need not know where a simulation put the hand. "grasp-nails" looks at the distal phalanges'
+// backs from beyond the fingertips, a close-up of the tips; "grasp-side" looks along the row of
+// fingertips from the index side, the thumb and the fingers pinching the object in profile. The
+// distance is the smallest that keeps every framed point inside a margin of the image.
 #pragma once
 #include <optional>
 #include <string>
