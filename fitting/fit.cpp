@@ -280,7 +280,10 @@ FitResult fit_model(const PreparedSet& ps, const FitOptions& options, int leave_
             std::vector<Coefficients> yc(fr.used.size(), Coefficients{});
             for (size_t u = 0; u < fr.used.size(); ++u)
                 for (int k = 0; k < m; ++k) yc[u][k] = pca.coefficients[u][k];
+            auto t_metric = std::chrono::steady_clock::now();
             ContactMetric metric = choose_contact_metric(cp.dims, cp.x, yc);
+            fr.contact_metric_seconds = seconds_since(t_metric);
+            fr.contact_metric_evaluations = metric.evaluations;
             if (metric.dims.size() > 1) {
                 std::vector<int> cols;
                 for (ContactDim d : metric.dims)
@@ -372,8 +375,9 @@ std::string fit_summary(const PreparedSet& ps, const FitResult& fr) {
         }
         std::snprintf(buf, sizeof buf,
                       ", force gate %.3g N, lambda %.3g; leave-one-out error %.4g vs %.4g over "
-                      "force alone\n",
-                      c.gate_n, c.lambda, m.contact->loo, m.contact->force_only_loo);
+                      "force alone (metric chosen in %.3f s, %d evaluations)\n",
+                      c.gate_n, c.lambda, m.contact->loo, m.contact->force_only_loo,
+                      fr.contact_metric_seconds, fr.contact_metric_evaluations);
         o << buf;
     } else {
         o << "spline over force alone\n";

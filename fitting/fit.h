@@ -61,6 +61,8 @@ struct FitResult {
     std::vector<Image> dq;         // Δq_i (1 channel, zero outside the mask)
     double worst_reconstruction_rmse = 0;
     int pigment_iterations = 0;
+    double contact_metric_seconds = 0;   // choosing the contact spline's metric by LOO
+    int contact_metric_evaluations = 0;  // leave-one-out evaluations the search made
 };
 
 /// Fits on every prepared example except `leave_out` (an index > 0, or -1 for none).

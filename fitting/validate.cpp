@@ -3,6 +3,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +39,21 @@ SetValidation validate_set(const PreparedSet& ps, const FitOptions& options) {
         r.mse_model = masked_mse(fr.model.synthesize(r.force_n), example, ps.mask);
         r.mse_naive = masked_mse(ps.linear[0], example, ps.mask);
         r.relative_error = r.mse_naive > 0 ? r.mse_model / r.mse_naive : 0.0;
+        const Example& ex = ps.set.examples[j];
+        r.contact.force_n = ex.force_n;
+        r.contact.fields = kContactForce;
+        if (ex.has_cop)
+            r.contact.cop_mm = {ex.cop_x_mm, ex.cop_y_mm}, r.contact.fields |= kContactCop;
+        if (ex.has_spread) r.contact.spread_mm = ex.spread_mm, r.contact.fields |= kContactSpread;
+        if (ex.has_dip) r.contact.dip_deg = ex.dip_deg, r.contact.fields |= kContactDip;
+        if (fr.model.contact) {
+            std::array<float, kMaxComponents> yf = fr.model.coefficients(r.contact);
+            std::array<double, kMaxComponents> y{};
+            for (int k = 0; k < kMaxComponents; ++k) y[k] = yf[k];
+            r.has_contact = true;
+            r.mse_contact = masked_mse(fr.model.synthesize_coefficients(y), example, ps.mask);
+            r.relative_error_contact = r.mse_naive > 0 ? r.mse_contact / r.mse_naive : 0.0;
+        }
         v.loo[j - 1] = r;
     });
     return v;
@@ -100,11 +116,53 @@ std::string validation_table(const std::vector<SetValidation>& sets,
                           r.force_n, r.mse_model, r.mse_naive, r.relative_error);
             o << buf;
         }
+        if (std::any_of(s.loo.begin(), s.loo.end(),
+                        [](const LeaveOneOut& r) { return r.has_contact; }))
+            o << contact_comparison(s);
     }
     for (const SetComparison& c : pairs) {
         std::snprintf(
             buf, sizeof buf, "%s vs %s: sigma_h angle %.3f deg, first eigen texture Pearson %.4f\n",
             sets[c.a].dir.c_str(), sets[c.b].dir.c_str(), c.sigma_h_angle_deg, c.eigen0_pearson);
+        o << buf;
+    }
+    return o.str();
+}
+
+std::string contact_comparison(const SetValidation& s) {
+    std::ostringstream o;
+    char buf[256];
+    o << "  contact state against force alone (relative errors, same left-out examples):\n"
+         "  left out             force_n  cop_x_mm cop_y_mm spread_mm dip_deg   force-only  "
+         "contact\n";
+    double sf = 0, sc = 0;
+    int n = 0;
+    for (const LeaveOneOut& r : s.loo) {
+        if (!r.has_contact) continue;
+        auto field = [&](bool has, double v) {
+            char b[16];
+            if (has)
+                std::snprintf(b, sizeof b, "%8.3f", v);
+            else
+                std::snprintf(b, sizeof b, "%8s", "-");
+            return std::string(b);
+        };
+        std::snprintf(buf, sizeof buf, "  %-20s %7.3f %s %s  %s %s   %.4f      %.4f\n",
+                      r.image.c_str(), r.force_n,
+                      field(r.contact.has(kContactCop), r.contact.cop_mm[0]).c_str(),
+                      field(r.contact.has(kContactCop), r.contact.cop_mm[1]).c_str(),
+                      field(r.contact.has(kContactSpread), r.contact.spread_mm).c_str(),
+                      field(r.contact.has(kContactDip), r.contact.dip_deg).c_str(),
+                      r.relative_error, r.relative_error_contact);
+        o << buf;
+        sf += r.relative_error;
+        sc += r.relative_error_contact;
+        ++n;
+    }
+    if (n) {
+        std::snprintf(buf, sizeof buf,
+                      "  mean relative error: force-only %.4f, contact state %.4f\n", sf / n,
+                      sc / n);
         o << buf;
     }
     return o.str();
@@ -127,6 +185,17 @@ std::string validation_json(const std::vector<SetValidation>& sets,
                                            {"mse_model", r.mse_model},
                                            {"mse_naive", r.mse_naive},
                                            {"relative_error", r.relative_error}});
+        for (size_t i = 0; i < s.loo.size(); ++i) {
+            const LeaveOneOut& r = s.loo[i];
+            if (!r.has_contact) continue;
+            nlohmann::json& e = js["leave_one_out"][i];
+            e["mse_contact"] = r.mse_contact;
+            e["relative_error_contact"] = r.relative_error_contact;
+            if (r.contact.has(kContactCop))
+                e["cop_mm"] = {r.contact.cop_mm[0], r.contact.cop_mm[1]};
+            if (r.contact.has(kContactSpread)) e["spread_mm"] = r.contact.spread_mm;
+            if (r.contact.has(kContactDip)) e["dip_deg"] = r.contact.dip_deg;
+        }
         j["sets"].push_back(js);
     }
     j["pairs"] = nlohmann::json::array();
@@ -169,6 +238,16 @@ PlotSpec validation_plot(const std::vector<SetValidation>& sets) {
             fmax = std::max(fmax, r.force_n);
         }
         spec.series.push_back(ser);
+        PlotSeries contact;
+        contact.label = set_display_name(sets[s].dir) + " (contact state)";
+        contact.style = PlotSeries::Style::LinePoints;
+        contact.color = colors[s % 5] * 0.55f + Rgb(0.45f);
+        for (const LeaveOneOut& r : sets[s].loo)
+            if (r.has_contact) {
+                contact.x.push_back(r.force_n);
+                contact.y.push_back(r.relative_error_contact);
+            }
+        if (!contact.x.empty()) spec.series.push_back(contact);
     }
     PlotSeries one;
     one.label = "naive";

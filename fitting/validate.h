@@ -2,7 +2,8 @@
 // (refit without it, synthesise at its force, compare with the naive zero-force image; the
 // relative error of Figure 11 is MSE(synth, example) / MSE(naive, example) over the mask),
 // and, across example sets, the angle between their σh and the Pearson correlation of their
-// first eigen textures.
+// first eigen textures. With contact state, every left-out example is also synthesised by
+// the contact-state model, so the two are compared on the same examples (issue 14).
 #pragma once
 #include <string>
 #include <vector>
@@ -17,6 +18,12 @@ struct LeaveOneOut {
     double force_n = 0;
     double mse_model = 0, mse_naive = 0;  // linear RGB, over the analysis mask
     double relative_error = 0;            // mse_model / mse_naive
+    // The contact-state model (fitting/contact_spline.h) refitted without the example and
+    // evaluated at its contact state, when the refit has one; mse_model is then the
+    // force-only model's on the same example.
+    bool has_contact = false;
+    double mse_contact = 0, relative_error_contact = 0;
+    ContactState contact{};  // the example's contact state (force, CoP, spread, DIP as given)
 };
 
 struct SetValidation {
@@ -40,6 +47,10 @@ std::vector<SetComparison> compare_sets(const std::vector<SetValidation>& sets);
 
 /// Pearson correlation of two 1-channel images over pixels where both masks are > 0.5.
 double masked_pearson(const Image& a, const Image& b, const Image& mask_a, const Image& mask_b);
+
+/// The contact-state model against the force-only one, per left-out example (with its
+/// contact state) and the mean relative error of each.
+std::string contact_comparison(const SetValidation& set);
 
 std::string validation_table(const std::vector<SetValidation>& sets,
                              const std::vector<SetComparison>& pairs);

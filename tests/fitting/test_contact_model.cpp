@@ -19,6 +19,7 @@
 #include "fitting/model.h"
 #include "fitting/pressure.h"
 #include "fitting/spline.h"
+#include "fitting/validate.h"
 #include "synth_fixture.h"
 
 using namespace blanch;
@@ -328,4 +329,24 @@ TEST(ContactModel, VersionOneModelFilesStillLoad) {
     j["version"] = 3;
     blanch::write_text_file(out + "/model.json", j.dump(2));
     EXPECT_THROW(load_model(out), InputError);
+}
+
+TEST(ContactModel, ValidationComparesContactStateWithForceAloneOnTheSameExamples) {
+    std::string dir = fixture::synth_set("contact_cop", contact_synth(true));
+    FitOptions o;
+    o.resolution = 64;
+    SetValidation v = validate_set(prepare_examples(read_example_set(dir), o), o);
+    double force_only = 0, contact = 0;
+    for (const LeaveOneOut& r : v.loo) {
+        EXPECT_TRUE(r.has_contact) << r.image;
+        EXPECT_TRUE(r.contact.has(kContactCop));
+        force_only += r.relative_error;
+        contact += r.relative_error_contact;
+    }
+    EXPECT_LT(contact, 0.5 * force_only);
+    std::string table = validation_table({v}, {});
+    EXPECT_NE(table.find("mean relative error: force-only"), std::string::npos) << table;
+    auto j = nlohmann::json::parse(validation_json({v}, {}));
+    EXPECT_TRUE(j["sets"][0]["leave_one_out"][0].contains("relative_error_contact"));
+    EXPECT_EQ(validation_plot({v}).series.size(), 3u);  // force only, contact state, naive
 }
