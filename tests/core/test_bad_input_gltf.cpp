@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/gltf.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -19,9 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch_dir() {
-    fs::path d = fs::temp_directory_path() / "blanch_test_bad_gltf";
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("bad_gltf");
 }
 
 void write_bytes(const fs::path& path, const void* data, size_t size) {

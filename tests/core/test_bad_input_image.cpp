@@ -8,12 +8,12 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 
 TEST(BadImage, TruncatedPngIsOneErrorWithoutLibpngNoise) {
-    fs::path dir = fs::temp_directory_path() / "blanch_test_bad_image";
-    fs::create_directories(dir);
+    fs::path dir = blanch::testing::scratch_dir("bad_image");
     blanch::Image img(64, 64, 3);
     for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = float(i % 97) / 97.0f;
     const std::string good = (dir / "good.png").string(), cut = (dir / "cut.png").string();

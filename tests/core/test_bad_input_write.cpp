@@ -5,11 +5,12 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 
 TEST(BadWrite, FailedRenameReportsItsOwnError) {
-    fs::path dir = fs::temp_directory_path() / "blanch_test_bad_write";
+    fs::path dir = blanch::testing::scratch_dir("bad_write");
     fs::create_directories(dir / "taken" / "child");  // a non-empty folder where the file goes
     try {
         blanch::write_text_file((dir / "taken").string(), "text");

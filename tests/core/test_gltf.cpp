@@ -10,6 +10,7 @@
 #include "core/gltf.h"
 #include "core/image.h"
 #include "core/subdivision.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -20,9 +21,7 @@ const std::string kRightHand = BLANCH_SOURCE_DIR "/scenes/assets/hand/right.glb"
 const std::string kLeftHand = BLANCH_SOURCE_DIR "/scenes/assets/hand/left.glb";
 
 fs::path scratch_dir() {
-    fs::path d = fs::temp_directory_path() / "blanch_test_gltf";
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("gltf");
 }
 
 std::vector<char> read_bytes(const std::string& path) {

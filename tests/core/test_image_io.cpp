@@ -7,14 +7,13 @@
 #include "core/color.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
 
 static fs::path scratch(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / "blanch_test_image_io";
-    fs::create_directories(d);
-    return d / name;
+    return blanch::testing::scratch_dir("image_io") / name;
 }
 
 TEST(ImageIO, ExrRoundTripIsExactWithNamedChannels) {

@@ -11,6 +11,7 @@
 #include "core/plot.h"
 #include "core/plot_ticks.h"
 #include "core/text.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 
@@ -347,10 +348,7 @@ TEST(Plot, SpansAreShaded) {
 // Plots are written as a PNG that OpenImageIO reads at the spec's size and an SVG document of
 // the same size beside it; figures stack their panels.
 TEST(Plot, WritesPngAndSvg) {
-    // Per process: other checkouts may run this test at the same time.
-    auto dir =
-        std::filesystem::temp_directory_path() / ("blanch_test_plot_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    auto dir = blanch::testing::scratch_dir("plot");
     PlotSpec a;
     a.width = 640, a.height = 300;
     a.title = "descenders: gjpqy";

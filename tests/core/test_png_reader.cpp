@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/png_reader.h"
 #include "fitting/photo.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -26,9 +27,7 @@ namespace {
 using Bytes = std::vector<uint8_t>;
 
 fs::path scratch(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / "blanch_test_png_reader";
-    fs::create_directories(d);
-    return d / name;
+    return blanch::testing::scratch_dir("png_reader") / name;
 }
 
 Bytes read_bytes(const std::string& path) {

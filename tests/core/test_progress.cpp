@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/progress.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 
@@ -24,9 +25,7 @@ namespace {
 // Runs f with fd 2 redirected to a file (never a terminal) and returns what it wrote.
 template <class F>
 std::string capture_stderr(F f) {
-    std::string path = (std::filesystem::temp_directory_path() /
-                        ("blanch_test_progress_" + std::to_string(getpid()) + ".txt"))
-                           .string();
+    std::string path = (blanch::testing::scratch_dir("progress") / "stderr.txt").string();
     std::fflush(stderr);
     int saved = dup(2);
     FILE* file = std::fopen(path.c_str(), "w");

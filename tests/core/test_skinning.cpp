@@ -14,6 +14,7 @@
 #include "core/gltf.h"
 #include "core/skinning.h"
 #include "core/transform.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -327,8 +328,7 @@ struct SyntheticSkin {
 // (glTF says it is ignored); a posed joint's rotation composed instead of replaced, or not
 // carried to its children; weights or joint slots mixed up.
 TEST(Skinning, SyntheticGltfMatchesTheLinearBlendFormula) {
-    fs::path dir = fs::temp_directory_path() / ("blanch_test_skin_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    fs::path dir = blanch::testing::scratch_dir("skinning");
     SyntheticSkin skin;
     GltfAsset asset = load_gltf(skin.write(dir));
     ASSERT_EQ(joint_names(asset), (std::vector<std::string>{"j0", "j1", "j2"}));

@@ -11,16 +11,12 @@
 #include <string>
 
 #include "fitting/synth.h"
+#include "support/scratch_dir.h"
 
 namespace blanch::fitting::fixture {
 
 inline std::filesystem::path scratch_dir() {
-    static const std::filesystem::path dir = [] {
-        auto d = std::filesystem::temp_directory_path() /
-                 ("blanch-test-fitting-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(d);
-        return d;
-    }();
+    static const std::filesystem::path dir = blanch::testing::scratch_dir("fitting");
     return dir;
 }
 

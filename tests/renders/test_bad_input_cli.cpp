@@ -6,11 +6,12 @@
 #include <filesystem>
 
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 
 TEST(BadCli, NegativeSppSeedAndThreadsAreRefused) {
-    const std::string out = (fs::temp_directory_path() / "blanch_bad_cli.exr").string();
+    const std::string out = (blanch::testing::scratch_dir("bad_cli") / "out.exr").string();
     for (const char* args : {"--spp -1", "--spp 0", "--seed -1", "--threads -1"}) {
         auto r =
             blanch::testing::run_blanch(std::string("render -q --res 4x4 ") + args + " -o " + out);
@@ -23,7 +24,7 @@ TEST(BadCli, NegativeSppSeedAndThreadsAreRefused) {
 }
 
 TEST(BadCli, HugeSynthSizeIsRefusedBeforeAllocating) {
-    const std::string dir = (fs::temp_directory_path() / "blanch_bad_cli_synth").string();
+    const std::string dir = (blanch::testing::scratch_root() / "bad_cli_synth").string();
     for (const char* size : {"100000x100000", "99999999999x16", "10000x10000"}) {
         auto r = blanch::testing::run_blanch("synth -o " + dir + " --size " + size);
         EXPECT_EQ(r.code, 2) << size << ": " << r.err;

@@ -9,6 +9,7 @@
 
 #include "core/image.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -20,9 +21,7 @@ CliResult run(const std::string& args) {
 }
 
 fs::path scratch() {
-    fs::path d = fs::temp_directory_path() / "blanch_cli_render";
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("cli_render");
 }
 
 void write(const fs::path& p, const std::string& text) {

@@ -15,6 +15,7 @@
 
 #include "core/image.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 using blanch::testing::CliResult;
@@ -23,10 +24,7 @@ using blanch::testing::run_blanch_in;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("blanch_usability_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("usability_" + name, true);
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -38,7 +36,7 @@ std::vector<std::string> lines(const std::string& text) {
 
 // The commands `blanch --help` lists.
 std::vector<std::string> commands() {
-    CliResult r = run_blanch_in(fs::temp_directory_path(), "--help");
+    CliResult r = run_blanch_in(blanch::testing::scratch_dir("usability"), "--help");
     std::vector<std::string> names;
     bool in_commands = false;
     for (const std::string& l : lines(r.out)) {
@@ -124,7 +122,7 @@ double srgb(double linear) {
 TEST(CliHelp, EachCommandsHelpListsExactlyTheOptionsItsParserAccepts) {
     std::vector<std::string> cmds = commands();
     ASSERT_GE(cmds.size(), 10u);
-    fs::path cwd = fs::temp_directory_path();
+    fs::path cwd = blanch::testing::scratch_dir("usability");
     for (const std::string& c : cmds) {
         CliResult listed = run_blanch_in(cwd, c + " --list-options");
         ASSERT_EQ(listed.code, 0) << c << ": " << listed.err;
@@ -138,7 +136,7 @@ TEST(CliHelp, EachCommandsHelpListsExactlyTheOptionsItsParserAccepts) {
 }
 
 TEST(CliHelp, OptionsACommandCannotHonourAreNotAccepted) {
-    fs::path cwd = fs::temp_directory_path();
+    fs::path cwd = blanch::testing::scratch_dir("usability");
     CliResult r = run_blanch_in(cwd, "compare --mode naive -o x");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("unknown option '--mode'"), std::string::npos) << r.err;
@@ -154,7 +152,7 @@ TEST(CliHelp, OptionsACommandCannotHonourAreNotAccepted) {
 }
 
 TEST(CliHelp, VersionAndDidYouMean) {
-    fs::path cwd = fs::temp_directory_path();
+    fs::path cwd = blanch::testing::scratch_dir("usability");
     CliResult v = run_blanch_in(cwd, "--version");
     EXPECT_EQ(v.code, 0);
     EXPECT_EQ(v.out.rfind(std::string("blanch ") + BLANCH_PROJECT_VERSION, 0), 0u) << v.out;

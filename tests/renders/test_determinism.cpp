@@ -10,6 +10,7 @@
 #include "core/rect_light.h"
 #include "renders/render_image.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 using namespace blanch::testing;
@@ -47,8 +48,7 @@ TEST(Determinism, SeedChangesTheNoise) {
 
 TEST(Determinism, SubsurfaceSkinIsBitIdenticalForAnyThreadCount) {
     namespace fs = std::filesystem;
-    fs::path dir = fs::temp_directory_path() / "blanch_determinism";
-    fs::create_directories(dir);
+    fs::path dir = blanch::testing::scratch_dir("determinism");
     Image films[2];
     for (int threads = 1; threads <= 2; ++threads) {
         fs::path out = dir / ("sss_" + std::to_string(threads) + ".exr");

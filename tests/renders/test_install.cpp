@@ -8,6 +8,7 @@
 #include <map>
 
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 using blanch::testing::CliResult;
@@ -37,8 +38,7 @@ std::map<std::string, std::pair<fs::file_time_type, uintmax_t>> listing(const fs
 }  // namespace
 
 TEST(Install, InstalledBlanchRunsFromAnyFolderAndLeavesTheSourceTreeAlone) {
-    const fs::path tmp = fs::temp_directory_path() / "blanch_install_test";
-    fs::remove_all(tmp);
+    const fs::path tmp = blanch::testing::scratch_dir("install", true);
     const fs::path prefix = tmp / "prefix", work = tmp / "work";
     fs::create_directories(work);
     const auto before = listing(BLANCH_SOURCE_DIR);

@@ -10,6 +10,7 @@
 #include "core/image.h"
 #include "renders/render_image.h"
 #include "renders/render_output.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 using namespace blanch;
@@ -17,10 +18,7 @@ using namespace blanch;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("blanch_render_output_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("render_output_" + name, true);
 }
 
 Image film_of(float v) {

@@ -21,6 +21,7 @@
 #include "scenes/scene.h"
 #include "scenes/viscosity_filter.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -28,11 +29,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    fs::path d =
-        fs::temp_directory_path() / ("blanch_trace_test_" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("trace_" + name, true);
 }
 
 /// The built-in skin job, tiny and quick.

@@ -8,6 +8,7 @@
 
 #include "scenes/job.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -69,8 +70,7 @@ TEST(BadJob, RenderNumbersOutOfRange) {
 }
 
 TEST(BadJob, CliSaysFileAndLineInUnderASecond) {
-    fs::path dir = fs::temp_directory_path() / "blanch_test_bad_job";
-    fs::create_directories(dir);
+    fs::path dir = blanch::testing::scratch_dir("bad_job");
     fs::path job = dir / "huge.json";
     std::ofstream(job) << "{\"scene\": \"a.glb\",\n  \"render\": {\"width\": 1e999}\n}\n";
     auto r = blanch::testing::run_blanch("info " + job.string());

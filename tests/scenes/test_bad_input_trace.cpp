@@ -10,6 +10,7 @@
 #include "scenes/force_trace.h"
 #include "scenes/trace_sampling.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -17,8 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path write_file(const std::string& name, const std::string& text) {
-    fs::path d = fs::temp_directory_path() / "blanch_test_bad_trace";
-    fs::create_directories(d);
+    fs::path d = blanch::testing::scratch_dir("bad_trace");
     std::ofstream(d / name) << text;
     return d / name;
 }

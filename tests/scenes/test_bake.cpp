@@ -19,6 +19,7 @@
 #include "core/texture.h"
 #include "fitting/model.h"
 #include "scenes/bake.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 using namespace blanch;
@@ -310,8 +311,7 @@ TEST(Bake, StiaExrRoundTripsInThePaperChannelOrder) {
     BakeOptions o;
     o.resolution = 128;
     BakedTextures t = bake_fingertips(a, test_model(), o);
-    fs::path dir = fs::temp_directory_path() / ("blanch-test-bake-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    fs::path dir = blanch::testing::scratch_dir("bake");
     write_exr((dir / "stia.exr").string(), t.stia);
     Image back = read_image((dir / "stia.exr").string(), false);
     fs::remove_all(dir);

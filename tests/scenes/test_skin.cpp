@@ -14,6 +14,7 @@
 #include "scenes/job.h"
 #include "scenes/skin_resources.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -186,8 +187,7 @@ TEST(Skin, ThinBacklitSheetGlowsOnlyInSubsurfaceMode) {
 }
 
 TEST(Skin, CompareWritesImagesErrorsAndRelativeError) {
-    fs::path dir = fs::temp_directory_path() / "blanch_compare_test";
-    fs::remove_all(dir);
+    fs::path dir = blanch::testing::scratch_root() / "compare";
     auto r = blanch::testing::run_blanch("compare -q --res 48x48 --spp 4 -o " + dir.string());
     ASSERT_EQ(r.code, 0) << r.err;
     for (const char* f : {"naive.exr", "shader.png", "subsurface.exr", "sheet.png",

@@ -11,6 +11,7 @@
 #include "sim/scenario.h"
 #include "sim/simulate.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace blanch::sim {
 namespace {
@@ -24,9 +25,7 @@ const GltfAsset& hand() {
 }
 
 fs::path scratch() {
-    fs::path d = fs::temp_directory_path() / "blanch_test_sim_limits";
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("sim_limits");
 }
 
 std::string error_of(const std::string& text) {

@@ -20,6 +20,7 @@
 #include "sim/scenario.h"
 #include "sim/simulate.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace blanch::sim {
 namespace {
@@ -186,8 +187,7 @@ TEST(SimGrip, JacobianTransposeMatchesVirtualWork) {
 TEST(SimLog, ParsesAsTraceAndFlexedIndexMovesTheTip) {
     Scenario s = constant_grip(4.0, 1.0);
     SimResult r = simulate(s, hand_asset());
-    std::string path =
-        (std::filesystem::temp_directory_path() / "blanch_test_sim_log.jsonl").string();
+    std::string path = (blanch::testing::scratch_dir("sim_log") / "log.jsonl").string();
     write_trace(path, r);
     ForceTrace trace = read_trace(path, joint_names(hand_asset()));
     ASSERT_EQ(trace.records.size(), r.samples.size());
@@ -222,8 +222,7 @@ TEST(SimLog, SameScenarioAndSeedGiveIdenticalBytes) {
 
 TEST(SimCli, BadScenarioFilesExit2NamingTheFile) {
     namespace fs = std::filesystem;
-    fs::path dir = fs::temp_directory_path() / "blanch_test_sim_bad";
-    fs::create_directories(dir);
+    fs::path dir = blanch::testing::scratch_dir("sim_bad");
     const std::pair<const char*, const char*> cases[] = {
         {"unknown-key.json", R"({"object": {"type": "box", "colour": "red"}})"},
         {"negative-mass.json", R"({"object": {"type": "box", "mass_kg": -0.1}})"},
@@ -292,10 +291,7 @@ TEST(SimPlot, SharedPaletteAndTheSpringIntervalShaded) {
     // No spring: no span.
     r.spring_s.reset();
     EXPECT_TRUE(sim::simulation_plot(r, "grip")[0].x_spans.empty());
-    // Per process: other checkouts may run this test at the same time.
-    auto dir =
-        std::filesystem::temp_directory_path() / ("blanch_sim_plot_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    auto dir = blanch::testing::scratch_dir("sim_plot");
     std::string svg = sim::write_simulation_plot((dir / "pull.png").string(), r, "pull");
     EXPECT_TRUE(std::filesystem::exists(dir / "pull.png"));
     EXPECT_EQ(svg, (dir / "pull.svg").string());

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "support/scratch_dir.h"
+
 namespace blanch::testing {
 
 struct CliResult {
@@ -34,8 +36,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 /// Runs `blanch <args>` (args are passed to the shell as written), stdout discarded.
 inline CliResult run_blanch(const std::string& args) {
     namespace fs = std::filesystem;
-    fs::path errf =
-        fs::temp_directory_path() / ("blanch_cli_stderr_" + std::to_string(::getpid()) + ".txt");
+    fs::path errf = scratch_root() / "cli_stderr.txt";
     std::string cmd =
         std::string(BLANCH_BINARY) + " " + args + " 2>" + errf.string() + " >/dev/null";
     double cpu0 = children_cpu_seconds();
@@ -47,8 +48,7 @@ inline CliResult run_blanch(const std::string& args) {
 /// Runs `blanch <args>` and returns its stdout (stderr discarded).
 inline std::string run_blanch_stdout(const std::string& args) {
     namespace fs = std::filesystem;
-    fs::path outf =
-        fs::temp_directory_path() / ("blanch_cli_stdout_" + std::to_string(::getpid()) + ".txt");
+    fs::path outf = scratch_root() / "cli_stdout.txt";
     std::string cmd =
         std::string(BLANCH_BINARY) + " " + args + " >" + outf.string() + " 2>/dev/null";
     [[maybe_unused]] int status = std::system(cmd.c_str());
@@ -61,9 +61,9 @@ inline CliResult run_blanch_in(const std::filesystem::path& cwd, const std::stri
                                const std::string& binary = BLANCH_BINARY) {
     namespace fs = std::filesystem;
     static std::atomic<int> counter{0};
-    const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
-    fs::path errf = fs::temp_directory_path() / ("blanch_cli_err_" + tag + ".txt");
-    fs::path outf = fs::temp_directory_path() / ("blanch_cli_out_" + tag + ".txt");
+    const std::string tag = std::to_string(counter++);
+    fs::path errf = scratch_root() / ("cli_err_" + tag + ".txt");
+    fs::path outf = scratch_root() / ("cli_out_" + tag + ".txt");
     std::string cmd = "cd '" + cwd.string() + "' && " + binary + " " + args + " 2>" +
                       errf.string() + " >" + outf.string();
     int status = std::system(cmd.c_str());
