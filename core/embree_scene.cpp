@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 #include <xmmintrin.h>
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -68,7 +69,22 @@ void EmbreeScene::set_thread_flags() {
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
 }
 
+// What Embree's ray.valid() asserts before it traverses (kernels/common/ray.h): every origin
+// and direction component within FLT_LARGE (1.844e18) in magnitude, tnear and tfar not NaN.
+// NaN fails every comparison, so the one test per component also catches it; & rather than &&
+// keeps it branch-free on the hot path.
+static inline bool embree_accepts(const Ray& r) {
+    constexpr float kLarge = 1.844e18f;
+    auto ok = [](float v) { return std::abs(v) <= kLarge; };
+    return ok(r.o.x) & ok(r.o.y) & ok(r.o.z) & ok(r.d.x) & ok(r.d.y) & ok(r.d.z) &
+           !std::isnan(r.tmin) & !std::isnan(r.tmax);
+}
+
 bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
+    if (__builtin_expect(!embree_accepts(ray), 0)) {
+        refused_rays_.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh;
@@ -175,8 +191,12 @@ void EmbreeScene::intersect16(const Ray* rays, int count, SurfaceHit* hits, bool
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
     for (int k = 0; k < 16; ++k) {
-        valid[k] = k < count ? -1 : 0;
         const Ray& r = rays[k < count ? k : 0];
+        valid[k] = k < count ? -1 : 0;
+        if (__builtin_expect(k < count && !embree_accepts(r), 0)) {
+            refused_rays_.fetch_add(1, std::memory_order_relaxed);
+            valid[k] = 0;  // the lane is inactive: Embree neither checks nor traces it
+        }
         rh.ray.org_x[k] = r.o.x;
         rh.ray.org_y[k] = r.o.y;
         rh.ray.org_z[k] = r.o.z;
@@ -193,13 +213,17 @@ void EmbreeScene::intersect16(const Ray* rays, int count, SurfaceHit* hits, bool
     }
     rtcIntersect16(valid, scene_, &ctx, &rh);
     for (int k = 0; k < count; ++k) {
-        found[k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+        found[k] = valid[k] != 0 && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
         if (found[k])
             fill_hit(rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k], rh.ray.tfar[k], &hits[k]);
     }
 }
 
 bool EmbreeScene::occluded(const Ray& ray) const {
+    if (__builtin_expect(!embree_accepts(ray), 0)) {
+        refused_rays_.fetch_add(1, std::memory_order_relaxed);
+        return true;  // dropped: nothing is delivered along a ray that is not one
+    }
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay r;

@@ -1,9 +1,13 @@
 // The renderable mesh in an Embree 3 BVH: closest-hit and shadow queries, and the hit
-// attributes (normals, UVs) interpolated from the mesh. Immutable after construction and
-// safe to query from many threads.
+// attributes (normals, UVs) interpolated from the mesh. Immutable after construction (but for
+// a count of refused rays) and safe to query from many threads. A ray Embree would reject (a
+// NaN or huge origin or direction, a NaN tmin or tmax: its ray.valid() assertion aborts the
+// process) is never handed to it: the query answers without tracing and the ray is counted.
 #pragma once
 #include <embree3/rtcore.h>
 
+#include <atomic>
+#include <cstdint>
 #include <vector>
 
 #include "core/mesh.h"
@@ -19,13 +23,18 @@ class EmbreeScene {
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    /// Closest hit in (ray.tmin, ray.tmax); fills `hit` and returns true if any.
+    /// Closest hit in (ray.tmin, ray.tmax); fills `hit` and returns true if any. A refused
+    /// ray (see above) is a miss.
     bool intersect(const Ray& ray, SurfaceHit* hit) const;
-    /// Any hit in (tmin, tmax)?
+    /// Any hit in (tmin, tmax)? A refused ray is occluded: it is dropped, so nothing (no
+    /// light) is delivered along it.
     bool occluded(const Ray& ray) const;
     /// Closest hits of up to 16 rays as one Embree packet (coherent camera rays: several
-    /// times the single-ray rate). found[k] tells whether hits[k] was filled.
+    /// times the single-ray rate). found[k] tells whether hits[k] was filled (false for a
+    /// refused ray).
     void intersect16(const Ray* rays, int count, SurfaceHit* hits, bool* found) const;
+    /// Rays refused so far (by every thread): zero in a healthy render.
+    uint64_t refused_rays() const { return refused_rays_.load(std::memory_order_relaxed); }
 
     const TriangleMesh& mesh() const { return mesh_; }
     /// Distance from triangle `prim`'s centroid to the next surface along −outward (the side
@@ -65,6 +74,7 @@ class EmbreeScene {
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     Vec3 lo_, hi_;
+    mutable std::atomic<uint64_t> refused_rays_{0};
 };
 
 /// Origin offset for rays leaving a surface: along the geometric normal on the side of `w`,
