@@ -21,6 +21,7 @@
 #include "sim/log_writer.h"
 #include "sim/scenario.h"
 #include "sim/simulate.h"
+#include "support/scratch_dir.h"
 
 namespace blanch::sim {
 namespace {
@@ -38,11 +39,7 @@ Scenario scenario(const std::string& name) {
 }
 
 fs::path scratch(const std::string& name) {
-    fs::path d =
-        fs::temp_directory_path() / ("blanch_grasp_test_" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return blanch::testing::scratch_dir("grasp_" + name, true);
 }
 
 }  // namespace
