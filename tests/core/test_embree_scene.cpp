@@ -84,7 +84,9 @@ TEST(EmbreeScene, PacketRefusesOnlyItsSpoiltLanes) {
     scene.intersect16(rays, 15, hits, found);
     for (int k = 0; k < 15; ++k) {
         EXPECT_EQ(found[k], k % 2 == 0) << k;
-        if (found[k]) EXPECT_NEAR(hits[k].t, 1.0f, 1e-6f) << k;
+        if (found[k]) {
+            EXPECT_NEAR(hits[k].t, 1.0f, 1e-6f) << k;
+        }
     }
     EXPECT_EQ(scene.refused_rays(), 7u);
 }
