@@ -46,8 +46,8 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
 
 Image read_image(const std::string& path, bool to_linear) {
     // A corrupt or truncated PNG is told by our own decoder first: through OIIO, libpng prints
-    // its raw "libpng error:" lines on stderr before blanch's message. (PNGs the fast decoder
-    // leaves to OIIO, e.g. interlaced ones, are not checked twice.)
+    // its raw "libpng error:" lines on stderr before blanch's message. (The PNGs it leaves to
+    // OIIO, interlaced or palette ones, it still checks whole, image data included.)
     if (is_png_file(path)) read_png_fast(path);
     auto in = open_image_input(path);
     const OIIO::ImageSpec& spec = in->spec();

@@ -8,7 +8,10 @@
 // whole stream in one call, several times faster, and the filters are undone here with SSE2
 // a pixel at a time. What this does not model it declines (nullopt) so that the caller falls
 // back on OpenImageIO: interlacing, palettes, bit depths below 8, tRNS transparency (which
-// OIIO turns into an alpha channel), unknown critical chunks, files that are not PNGs.
+// OIIO turns into an alpha channel), files that are not PNGs. A declined PNG is still checked
+// whole (chunks, CRCs, its inflated size and filter bytes) so that a cut or corrupt one is an
+// InputError here and never reaches libpng, which prints raw "libpng error:" lines; an
+// unknown critical chunk is refused (as libpng would).
 // Ancillary chunks (gAMA, sRGB, iCCP, text, ...) are checked and skipped: OIIO's read_image
 // returns the stored samples whatever they say.
 #include "core/png_reader.h"
@@ -116,39 +119,45 @@ Chunk read_chunk(const std::string& path, const uint8_t* base, size_t end, size_
     return c;
 }
 
-// Walks the chunks after the signature and gathers the IDAT payloads at the front of the
-// first IDAT's place in `file` (each moves down over chunks already read). Sets *idat to
-// the gathered stream's [begin, end); false to decline the file.
+// Walks the chunks after the signature to IEND, checking every one, and gathers the IDAT
+// payloads at the front of the first IDAT's place in `file` (each moves down over chunks
+// already read). Sets *idat to the gathered stream's [begin, end); false when the file is one
+// to leave to OIIO (but whole: every chunk was still checked).
 bool gather_chunks(const std::string& path, std::vector<uint8_t>& file, Header* h,
                    std::pair<size_t, size_t>* idat) {
     uint8_t* const base = file.data();
     size_t pos = 8, out = 0;
-    bool seen_idat = false, idat_done = false;
+    bool seen_idat = false, idat_done = false, seen_plte = false, ours = true;
     for (int index = 0;; ++index) {
         const Chunk c = read_chunk(path, base, file.size(), pos);
         if ((index == 0) != (c.name == "IHDR"))
             corrupt(path, index == 0 ? "the first chunk is not IHDR" : "a second IHDR chunk");
         if (c.name == "IHDR") {
-            if (!parse_header(path, c.data, c.len, h)) return false;
+            ours = parse_header(path, c.data, c.len, h);
         } else if (c.name == "IDAT") {
             if (idat_done) corrupt(path, "IDAT chunks are not consecutive");
+            if (h->colour == 3 && !seen_plte) corrupt(path, "no PLTE chunk before IDAT");
             if (!seen_idat) idat->first = out = pos;
             seen_idat = true;
             std::memmove(base + out, c.data, c.len);
             out += c.len;
         } else if (c.name == "IEND") {
             break;
+        } else if (c.name == "PLTE") {
+            if (c.len == 0 || c.len % 3 != 0 || c.len > 3 * 256)
+                corrupt(path, "PLTE chunk of " + std::to_string(c.len) + " bytes");
+            seen_plte = true;
         } else if (c.name == "tRNS") {
-            return false;  // OIIO turns it into an alpha channel
-        } else if (!(c.name[0] & 0x20) && c.name != "PLTE") {
-            return false;  // an unknown critical chunk: not ours to judge
+            ours = false;  // OIIO turns it into an alpha channel
+        } else if (!(c.name[0] & 0x20)) {
+            corrupt(path, "unknown critical chunk " + c.name);  // libpng refuses it too
         }
         idat_done = seen_idat && c.name != "IDAT";
         pos += size_t(c.len) + 12;
     }
     if (!seen_idat) corrupt(path, "no IDAT chunk");
     idat->second = out;
-    return true;
+    return ours;
 }
 
 // ---- Undoing the filters (PNG specification, section 9), on one row in place. ----------
@@ -366,6 +375,47 @@ void decode_into(const std::string& path, const uint8_t* idat, size_t idat_size,
     storage.resize(height * rowbytes / sizeof(T));
 }
 
+// For a PNG left to OIIO: its image data inflated to exactly the size the header implies
+// (each Adam7 pass's rows when interlaced, PNG spec 8.2) and every row's filter byte checked,
+// so that a cut or corrupt file is told here, as for the files decoded above, rather than by
+// libpng, whose raw "libpng error:" lines OIIO lets through to stderr.
+void check_image_data(const std::string& path, const uint8_t* idat, size_t idat_size,
+                      const Header& h) {
+    const uint64_t pixel_bits = uint64_t(h.colour == 3 ? 1 : h.channels()) * uint64_t(h.bits);
+    const uint64_t full_rowbytes = (uint64_t(h.width) * pixel_bits + 7) / 8;
+    if (full_rowbytes + 1 > std::numeric_limits<size_t>::max() / 4 / h.height)
+        corrupt(path, "image too large");
+    static const int x0[7] = {0, 4, 0, 2, 0, 1, 0}, y0[7] = {0, 0, 4, 0, 2, 0, 1};
+    static const int dx[7] = {8, 8, 4, 4, 2, 2, 1}, dy[7] = {8, 8, 8, 4, 4, 2, 2};
+    struct Pass {
+        size_t rows = 0, rowbytes = 0;
+    } passes[7];
+    const int npass = h.interlace ? 7 : 1;
+    size_t filtered = 0;  // at most ~2x the full image's: no overflow after the check above
+    for (int p = 0; p < npass; ++p) {
+        auto count = [&](uint32_t n, int start, int step) -> uint64_t {
+            if (!h.interlace) return n;
+            return n > uint32_t(start) ? (n - uint32_t(start) + uint32_t(step) - 1) / step : 0;
+        };
+        const uint64_t w = count(h.width, x0[p], dx[p]), rows = count(h.height, y0[p], dy[p]);
+        if (w == 0 || rows == 0) continue;  // an empty pass has no rows, not even filter bytes
+        passes[p] = {size_t(rows), size_t((w * pixel_bits + 7) / 8)};
+        filtered += passes[p].rows * (passes[p].rowbytes + 1);
+    }
+    if (filtered / 1032 > idat_size + 64)  // DEFLATE expands at most 1032:1
+        truncated(path, "the image data is far too short for a " + std::to_string(h.width) + "x" +
+                            std::to_string(h.height) + " image");
+    std::vector<uint8_t> raw(filtered);
+    inflate_exactly(path, idat, idat_size, raw.data(), filtered);
+    size_t at = 0;
+    for (int p = 0; p < npass; ++p)
+        for (size_t y = 0; y < passes[p].rows; ++y, at += passes[p].rowbytes + 1)
+            if (raw[at] > 4)
+                corrupt(path, "unknown filter type " + std::to_string(raw[at]) + " in row " +
+                                  std::to_string(y) +
+                                  (h.interlace ? " of pass " + std::to_string(p + 1) : ""));
+}
+
 // PNG stores 16-bit samples most significant byte first.
 void to_native_order(std::vector<uint16_t>& v) {
     for (uint16_t& s : v) {
@@ -386,14 +436,18 @@ std::optional<PngImage> decode_png(std::vector<uint8_t> file, const std::string&
     if (file.size() < 8 || std::memcmp(file.data(), kSignature, 8) != 0) return std::nullopt;
     Header h;
     std::pair<size_t, size_t> idat;
-    if (!gather_chunks(path, file, &h, &idat)) return std::nullopt;
+    const bool ours = gather_chunks(path, file, &h, &idat);
+    const uint8_t* stream = file.data() + idat.first;
+    const size_t stream_size = idat.second - idat.first;
+    if (!ours) {
+        check_image_data(path, stream, stream_size, h);
+        return std::nullopt;
+    }
     PngImage img;
     img.width = int(h.width);
     img.height = int(h.height);
     img.channels = h.channels();
     img.bits = h.bits;
-    const uint8_t* stream = file.data() + idat.first;
-    const size_t stream_size = idat.second - idat.first;
     if (h.bits == 8) {
         decode_into(path, stream, stream_size, h, img.u8);
     } else {

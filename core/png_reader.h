@@ -25,11 +25,12 @@ struct PngImage {
     size_t sample_count() const { return size_t(width) * height * channels; }
 };
 
-/// Decodes `path` if it is a PNG this decoder handles. Returns nullopt, reading no further,
-/// when the file cannot be opened, is not a PNG, or is a PNG it leaves to OpenImageIO
-/// (interlaced, palette, bit depth below 8, a tRNS chunk, an unknown critical chunk). Throws
-/// InputError naming `path` when the PNG is corrupt or truncated: bad chunk CRC, missing or
-/// malformed IHDR, no IDAT, missing IEND, bad zlib data, or image data of the wrong size.
+/// Decodes `path` if it is a PNG this decoder handles. Returns nullopt when the file cannot
+/// be opened or is not a PNG (reading no further), or is a sound PNG it leaves to OpenImageIO
+/// (interlaced, palette, bit depth below 8, a tRNS chunk). Throws InputError naming `path`
+/// when the PNG, of any kind, is corrupt or truncated: bad chunk CRC, missing or malformed
+/// IHDR, no IDAT, missing IEND, a palette image without PLTE, an unknown critical chunk, bad
+/// zlib data, image data of the wrong size, or an unknown filter type.
 std::optional<PngImage> read_png_fast(const std::string& path);
 
 /// The same on a whole file already in memory (`path` names it in errors): nullopt when

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <libdeflate.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "core/error.h"
 #include "core/png_reader.h"
 #include "fitting/photo.h"
+#include "support/cli_run.h"
 #include "support/scratch_dir.h"
 
 using namespace blanch;
@@ -340,6 +342,45 @@ TEST(PngReader, DeclinesWhatItLeavesToOiio) {
     out->close();
     EXPECT_FALSE(read_png_fast(tiff));
     EXPECT_FALSE(read_png_fast(scratch("missing.png").string()));
+}
+
+// A cut or corrupt PNG of a kind left to OIIO (interlaced, palette) is an InputError of ours,
+// and through the CLI one blanch error line: before its image data was checked, OIIO's libpng
+// printed raw "libpng error:" lines first (and for some a half-read image was accepted).
+TEST(PngReader, CutOrCorruptPngsLeftToOiioAreOneBlanchErrorWithoutLibpngNoise) {
+    const Bytes interlaced = hand_png(ihdr(5, 5, 8, 0, 1), adam7_grey_5x5());
+    const Bytes adam7 = adam7_grey_5x5();
+    Bytes bad_filter;  // palette indices 4x2, the second row with filter type 7
+    for (int y = 0; y < 2; ++y)
+        bad_filter.insert(bad_filter.end(), {uint8_t(y ? 7 : 0), 0, 1, 1, 0});
+    Bytes adam7_bad = adam7;
+    adam7_bad[2] = 6;  // the second pass's filter byte
+    const std::vector<std::pair<const char*, Bytes>> palette = {{"PLTE", {10, 20, 30, 40, 50, 60}}};
+    const std::vector<std::pair<std::string, Bytes>> cases = {
+        {"interlaced_cut", Bytes(interlaced.begin(), interlaced.end() - 20)},
+        {"interlaced_short",
+         hand_png(ihdr(5, 5, 8, 0, 1), Bytes(adam7.begin(), adam7.begin() + 20))},
+        {"interlaced_bad_filter", hand_png(ihdr(5, 5, 8, 0, 1), adam7_bad)},
+        {"palette_bad_filter", hand_png(ihdr(4, 2, 8, 3), bad_filter, palette)},
+        {"palette_short",
+         hand_png(ihdr(4, 2, 8, 3), Bytes(bad_filter.begin(), bad_filter.begin() + 5), palette)},
+        {"palette_without_plte", hand_png(ihdr(4, 2, 8, 3), Bytes(10, 0))},
+    };
+    for (const auto& [name, file] : cases) {
+        SCOPED_TRACE(name);
+        const std::string p = scratch(name + ".png").string();
+        write_bytes(p, file);
+        input_error(p);
+        const fs::path job = scratch(name + ".json");
+        std::ofstream(job) << "{\"scene\": \"" BLANCH_SOURCE_DIR
+                              "/scenes/assets/hand/right.glb\", \"environment\": {\"map\": \""
+                           << p << "\"}}";
+        const blanch::testing::CliResult r = blanch::testing::run_blanch("info " + job.string());
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_EQ(r.err.rfind("blanch: error: " + p + ": ", 0), 0u) << r.err;
+        EXPECT_EQ(r.err.find("libpng"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
 }
 
 TEST(PngReader, TruncatedFilesAreInputErrors) {
