@@ -43,18 +43,21 @@ build() {
 }
 
 # ASan + UBSan (docs/testing.md): its own tree, -O1 with line tables, any undefined behaviour
-# fatal. LeakSanitizer is off (tests/sanitizer/lsan.supp says why); BLANCH_TEST_SCALE lets
-# the heaviest render tests shrink their images under the sanitizers' ~3x slow-down.
+# fatal, LeakSanitizer on with tests/sanitizer/lsan.supp (third-party libraries' one-time
+# allocations only, each justified there). ccache is used when installed.
 sanitize() {
   setup
   if [ ! -f build-san/build.ninja ]; then
     local flags="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined"
     flags+=" -fno-omit-frame-pointer"
+    local launcher=()
+    command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
     cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
       -DCMAKE_CXX_FLAGS_SANITIZE="$flags -DNDEBUG" \
-      -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined"
+      -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" "${launcher[@]}"
   fi
-  export ASAN_OPTIONS="detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
+  export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
+  export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   cmake --build build-san --parallel "$(nproc)"
   ctest --test-dir build-san --output-on-failure --parallel "$(nproc)" "$@"

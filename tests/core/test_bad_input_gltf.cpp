@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/gltf.h"
 #include "support/cli_run.h"
+#include "support/cpu_budget.h"
 #include "support/scratch_dir.h"
 
 using namespace blanch;
@@ -138,7 +139,8 @@ void expect_cli_refused(const std::string& gltf, const std::string& words) {
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_EQ(r.err.rfind("blanch: error: " + gltf + ": ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
-    EXPECT_LT(r.cpu_seconds, 1.0);  // CPU, not wall: the test machine may be loaded
+    EXPECT_LT(r.cpu_seconds,
+              blanch::testing::cpu_budget(1.0));  // CPU, not wall: the test machine may be loaded
 }
 
 }  // namespace

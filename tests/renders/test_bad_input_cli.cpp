@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "support/cli_run.h"
+#include "support/cpu_budget.h"
 #include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
@@ -19,7 +20,7 @@ TEST(BadCli, NegativeSppSeedAndThreadsAreRefused) {
         EXPECT_NE(r.err.find(std::string(args).substr(0, std::string(args).find(' '))),
                   std::string::npos)
             << args << ": " << r.err;
-        EXPECT_LT(r.cpu_seconds, 1.0) << args;
+        EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0)) << args;
     }
 }
 
@@ -30,7 +31,7 @@ TEST(BadCli, HugeSynthSizeIsRefusedBeforeAllocating) {
         EXPECT_EQ(r.code, 2) << size << ": " << r.err;
         EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
         EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
-        EXPECT_LT(r.cpu_seconds, 1.0) << size;
+        EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0)) << size;
     }
     EXPECT_FALSE(fs::exists(dir + "/forces.csv"));
 }

@@ -10,6 +10,7 @@
 #include "scenes/force_trace.h"
 #include "scenes/trace_sampling.h"
 #include "support/cli_run.h"
+#include "support/cpu_budget.h"
 #include "support/scratch_dir.h"
 
 using namespace blanch;
@@ -63,7 +64,7 @@ TEST(BadTrace, CliDryRunRefusesTheSpanInUnderASecond) {
               std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find("--max-frames"), std::string::npos) << r.err;
-    EXPECT_LT(r.cpu_seconds, 1.0);
+    EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0));
     // A user who means it raises the limit (and the dry run counts the frames).
     fs::path small = write_file("ten.csv", "time_s,index\n0,1\n1,1\n");
     r = blanch::testing::run_blanch("trace --dry-run --max-frames 20 --log " + small.string() +

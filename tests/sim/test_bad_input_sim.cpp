@@ -11,6 +11,7 @@
 #include "sim/scenario.h"
 #include "sim/simulate.h"
 #include "support/cli_run.h"
+#include "support/cpu_budget.h"
 #include "support/scratch_dir.h"
 
 namespace blanch::sim {
@@ -89,7 +90,7 @@ TEST(SimSchedule, HugeDurationOrRateIsRefusedBeforeRunning) {
         auto r = testing::run_blanch(std::string("simulate -q ") + args + " -o " + log.string());
         EXPECT_EQ(r.code, 2) << args << ": " << r.err;
         EXPECT_NE(r.err.find("grip-ramp.json: the simulation needs"), std::string::npos) << r.err;
-        EXPECT_LT(r.cpu_seconds, 1.0) << args;
+        EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0)) << args;
     }
     // The limit is the user's to raise: one more step than allowed is refused, exactly enough
     // is accepted.
