@@ -90,6 +90,11 @@ def parse_args():
     ap.add_argument("--res", help="WxH")
     ap.add_argument("--threads", type=int, default=0, help="0: Cycles picks (all cores)")
     ap.add_argument("--out", required=True, help="PNG path")
+    ap.add_argument("--exr", help="also write the linear render as a float EXR (for RMSE)")
+    ap.add_argument("--seed", type=int, help="Cycles' seed (default: the job's)")
+    ap.add_argument("--adaptive", type=float, default=0.0,
+                    help="Cycles' adaptive sampling noise threshold (0: off, fixed spp; "
+                         "0.01 is Blender's default)")
     ap.add_argument("--json", help="timings and settings as JSON")
     ap.add_argument("--normals", choices=("limit", "mesh"), default="limit",
                     help="limit: bake the level-L mesh with near-limit normals (from level L+2) "
@@ -477,14 +482,17 @@ def set_world(job):
     return colour
 
 
-def configure_cycles(job, threads, glossy=False):
+def configure_cycles(job, threads, glossy=False, seed=None, adaptive=0.0):
     scene = bpy.context.scene
     rs = job["render"]
     scene.render.engine = "CYCLES"
     c = scene.cycles
     c.device = "CPU"
     c.samples = int(rs["spp"])
-    c.use_adaptive_sampling = False
+    c.use_adaptive_sampling = adaptive > 0
+    if adaptive > 0:
+        c.adaptive_threshold = adaptive
+        c.adaptive_min_samples = 0  # Cycles' automatic minimum
     c.use_denoising = False
     c.time_limit = 0
     bounces = max(0, int(rs["max_depth"]) - 1)
@@ -504,7 +512,7 @@ def configure_cycles(job, threads, glossy=False):
         light_tree = False
     c.pixel_filter_type = "GAUSSIAN"
     c.filter_width = 2.0  # sigma = width / 4 = 0.5 px, as blanch
-    c.seed = int(rs.get("seed", 0))
+    c.seed = int(rs.get("seed", 0)) if seed is None else seed
     c.use_animated_seed = False
     c.film_exposure = 1.0
     for attr in ("use_fast_gi", "use_guiding"):
@@ -536,7 +544,8 @@ def configure_cycles(job, threads, glossy=False):
     im.compression = 15
     return {"max_bounces": bounces, "diffuse_bounces": bounces, "filter": "GAUSSIAN",
             "filter_width_px": 2.0, "light_tree": light_tree, "caustics": bool(glossy),
-            "sample_clamp": 0, "adaptive_sampling": False, "denoising": False,
+            "sample_clamp": 0, "adaptive_sampling": adaptive, "denoising": False,
+            "seed": c.seed,
             "threads": scene.render.threads, "threads_mode": scene.render.threads_mode,
             "spp": c.samples, "res": [scene.render.resolution_x, scene.render.resolution_y]}
 
@@ -550,7 +559,8 @@ def main():
     cam_info = add_camera(job, bounds)
     light_info = add_lights(job)
     world = set_world(job)
-    settings = configure_cycles(job, args.threads, glossy=isinstance(albedo, dict))
+    settings = configure_cycles(job, args.threads, glossy=isinstance(albedo, dict), seed=args.seed,
+                                adaptive=args.adaptive)
 
     t_import = time.perf_counter() - T_START
     # Blender prints its render status lines ("Fra:1 ... | Time:00:00.78 | ... | Sample 0/64")
@@ -583,6 +593,15 @@ def main():
     out = os.path.abspath(args.out)
     os.makedirs(os.path.dirname(out), exist_ok=True)
     bpy.data.images["Render Result"].save_render(out)
+    if args.exr:
+        im = bpy.context.scene.render.image_settings
+        im.file_format = "OPEN_EXR"
+        im.color_mode = "RGBA"
+        im.color_depth = "32"
+        im.exr_codec = "ZIP"
+        exr = os.path.abspath(args.exr)
+        os.makedirs(os.path.dirname(exr), exist_ok=True)
+        bpy.data.images["Render Result"].save_render(exr)  # EXR: linear, no view transform
     result = {
         "renderer": "cycles", "blender": bpy.app.version_string, "job": os.path.abspath(job_path),
         "png": out, "render_s": render_s, "sync_s": sync_s, "trace_s": trace_s,

@@ -22,6 +22,7 @@ class EnvironmentLight final : public Light {
     float pdf(Vec3 p, Vec3 wi) const override;
     Rgb environment(Vec3 dir) const override;
     bool is_infinite() const override { return true; }
+    bool is_uniform() const override { return !map_; }
     float power(Vec3 scene_center, float scene_radius) const override;
 
     static Vec2 direction_to_uv(Vec3 d);

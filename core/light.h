@@ -29,6 +29,10 @@ class Light {
     /// Infinite lights: radiance arriving from direction dir (escaped rays).
     virtual Rgb environment(Vec3 /*dir*/) const { return Rgb(0); }
     virtual bool is_infinite() const { return false; }
+    /// The same radiance from every direction (a constant environment). BSDF sampling alone
+    /// estimates such a light with no variance but visibility's, so the integrator leaves it
+    /// out of next event estimation, where it would only take light picks from the others.
+    virtual bool is_uniform() const { return false; }
     /// Approximate emitted power (W, luminance) for light selection; scene bounds let
     /// infinite lights estimate theirs.
     virtual float power(Vec3 scene_center, float scene_radius) const = 0;

@@ -36,6 +36,7 @@ class MovedLight final : public Light {
     }
     Rgb environment(Vec3 dir) const override { return light_->environment(back(dir)); }
     bool is_infinite() const override { return light_->is_infinite(); }
+    bool is_uniform() const override { return light_->is_uniform(); }
     float power(Vec3 scene_center, float scene_radius) const override {
         return light_->power(m_.apply_inverse(scene_center), scene_radius);
     }

@@ -122,11 +122,13 @@ class Sampler {
   private:
     /// The sample index shuffled within its block of spp samples (decorrelates dimension
     /// pairs). For power-of-two spp a nested scramble of the index bits (Burley 2020's
-    /// shuffling), otherwise Kensler's permutation.
+    /// shuffling) in which each bit's flip depends only on the bits above it, so the first
+    /// 2^m samples map to an aligned block of 2^m Sobol indices: a pixel stopped early by
+    /// adaptive or progressive sampling still has a stratified set. Otherwise Kensler's
+    /// permutation.
     uint32_t shuffled_index(uint32_t seed) const {
         uint32_t block = index_ / spp_ * spp_, local = index_ % spp_;
-        if ((spp_ & (spp_ - 1)) == 0)
-            return block + (laine_karras_permutation(local, seed) & (spp_ - 1));
+        if ((spp_ & (spp_ - 1)) == 0) return block + (owen_scramble(local, seed) & (spp_ - 1));
         return block + permutation_element(local, spp_, seed);
     }
     /// One hash per pixel, one mix per dimension: the scrambles of (pixel, dimension, seed).

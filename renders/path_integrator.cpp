@@ -12,11 +12,44 @@
 
 namespace blanch {
 
+PathIntegrator::PathIntegrator(const Scene& scene, int max_depth, LightStrategy strategy,
+                               const IntegratorSettings& settings)
+    : scene_(scene), max_depth_(max_depth), strategy_(strategy), settings_(settings) {
+    const size_t n = scene.lights.size();
+    nee_pmf_.assign(n, 0.0f);
+    if (strategy == LightStrategy::BsdfOnly) return;
+    std::vector<float> power;
+    for (size_t i = 0; i < n; ++i) {
+        // NEE-only has no other strategy: there every light must be light-sampled.
+        if (strategy == LightStrategy::Mis && scene.lights[i]->is_uniform()) continue;
+        nee_lights_.push_back(uint32_t(i));
+        power.push_back(std::max(1e-6f, scene.lights[i]->power(scene.center, scene.radius)));
+    }
+    if (nee_lights_.empty()) return;
+    nee_every_light_ = int(nee_lights_.size()) <= settings.nee_every_light_max;
+    nee_pick_ = Distribution1D(power);
+    for (size_t k = 0; k < nee_lights_.size(); ++k)
+        nee_pmf_[nee_lights_[k]] = nee_every_light_ ? 1.0f : nee_pick_.pmf_of(k);
+}
+
 Rgb PathIntegrator::direct_light(const SurfaceHit& hit, const BxDF& bxdf, const Frame& frame,
                                  Vec3 wo, float u_pick, Vec2 u_light, uint32_t* rays) const {
-    if (scene_.lights.empty()) return Rgb(0.0f);
+    if (nee_lights_.empty()) return Rgb(0.0f);
+    if (nee_every_light_) {
+        // The same 2D sample for every light: each light's estimator stays stratified, and
+        // estimators of different lights need not be independent to be unbiased.
+        Rgb sum(0.0f);
+        for (uint32_t li : nee_lights_)
+            sum += light_sample(li, 1.0f, hit, bxdf, frame, wo, u_light, rays);
+        return sum;
+    }
     float pmf;
-    size_t li = scene_.light_pick.sample_discrete(u_pick, &pmf);
+    size_t k = nee_pick_.sample_discrete(u_pick, &pmf);
+    return light_sample(nee_lights_[k], pmf, hit, bxdf, frame, wo, u_light, rays);
+}
+
+Rgb PathIntegrator::light_sample(size_t li, float pmf, const SurfaceHit& hit, const BxDF& bxdf,
+                                 const Frame& frame, Vec3 wo, Vec2 u_light, uint32_t* rays) const {
     auto ls = scene_.lights[li]->sample(hit.p, u_light);
     if (!ls || !(ls->pdf > 0) || is_black(ls->radiance)) return Rgb(0.0f);
     // A direction below the geometric surface cannot be lit from outside.
@@ -57,8 +90,8 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
         auto emission_weight = [&](size_t li, Vec3 dir) {
             if (depth == 0) return 1.0f;
             if (!use_bsdf_hits) return 0.0f;
-            if (!use_nee) return 1.0f;
-            float light_pdf = scene_.light_pick.pmf_of(li) * scene_.lights[li]->pdf(prev_p, dir);
+            if (nee_pmf_[li] == 0) return 1.0f;  // BSDF sampling is its only strategy
+            float light_pdf = nee_pmf_[li] * scene_.lights[li]->pdf(prev_p, dir);
             return power_heuristic(prev_bsdf_pdf, light_pdf);
         };
         // Finite lights are transparent: the ray collects each one it crosses before the

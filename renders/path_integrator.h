@@ -1,6 +1,10 @@
 // Unidirectional path tracing with next event estimation on every light and multiple
 // importance sampling (power heuristic) against BSDF sampling (Veach 1997; pbrt-v4's
 // PathIntegrator), Russian roulette, and a hard maximum depth (tuning: IntegratorSettings).
+// Light selection (the variance breakdown in docs/performance.md): with few lights every vertex
+// samples each one, since picking one leaves the others' direct light at zero on that sample,
+// which was most of the noise of the lit skin; with many, one is picked by power. A constant
+// environment is left to BSDF sampling, for which it is exact up to visibility.
 // Lights are not in the BVH and are transparent to every ray: a BSDF-sampled ray collects the
 // emission of each light it crosses before the surface it hits, and a shadow ray tests only the
 // surfaces. Both strategies therefore see the same occluders, as MIS needs (Cycles does the
@@ -10,7 +14,9 @@
 // in expectation.
 #pragma once
 #include <cstdint>
+#include <vector>
 
+#include "core/distribution.h"
 #include "core/frame.h"
 #include "core/ray.h"
 #include "core/sampler.h"
@@ -35,21 +41,31 @@ struct PathSample {
 class PathIntegrator {
   public:
     PathIntegrator(const Scene& scene, int max_depth, LightStrategy strategy = LightStrategy::Mis,
-                   const IntegratorSettings& settings = {})
-        : scene_(scene), max_depth_(max_depth), strategy_(strategy), settings_(settings) {}
+                   const IntegratorSettings& settings = {});
     PathSample li(Ray ray, Sampler& sampler) const { return li(ray, sampler, nullptr, false); }
     /// The same with the camera ray already traced (in a packet) when `first_known`:
     /// `first` is its closest hit, or null if it hit nothing.
     PathSample li(Ray ray, Sampler& sampler, const SurfaceHit* first, bool first_known) const;
 
+    /// The probability that next event estimation at a vertex draws a sample of light `i`
+    /// (1 when every light is sampled; 0 for a light left to BSDF sampling).
+    float nee_pmf(size_t i) const { return nee_pmf_[i]; }
+
   private:
-    /// Next event estimation at a vertex: one light picked by power, MIS-weighted.
+    /// Next event estimation at a vertex: each light, or one picked by power, MIS-weighted.
     Rgb direct_light(const SurfaceHit& hit, const BxDF& bxdf, const Frame& frame, Vec3 wo,
                      float u_pick, Vec2 u_light, uint32_t* rays) const;
+    /// One light's sample, divided by the probability `pmf` of having chosen it.
+    Rgb light_sample(size_t light, float pmf, const SurfaceHit& hit, const BxDF& bxdf,
+                     const Frame& frame, Vec3 wo, Vec2 u_light, uint32_t* rays) const;
     const Scene& scene_;
     int max_depth_;
     LightStrategy strategy_;
     IntegratorSettings settings_;
+    std::vector<uint32_t> nee_lights_;  // lights next event estimation samples
+    std::vector<float> nee_pmf_;        // per scene light: probability NEE samples it
+    Distribution1D nee_pick_;           // over nee_lights_, by power (when picking one)
+    bool nee_every_light_ = false;
 };
 
 }  // namespace blanch

@@ -14,10 +14,15 @@ struct IntegratorSettings {
     float rr_min_probability = 0.05f;  // roulette ends a path with at least this probability
     WalkSettings walk;                 // the random walk's bounce cap, guiding and roulette
     AlbedoInversion albedo_inversion = AlbedoInversion::DEon;  // diffuse albedo -> σs, σt
+    // With at most this many lights to sample, every vertex samples each of them (no pick
+    // variance: one light's direct light is not zero on the samples that picked another);
+    // with more, one light picked by power. 0: always pick one.
+    int nee_every_light_max = 4;
 };
 
 /// Parses {"rr_start_depth", "rr_min_probability", "walk_max_bounces",
-/// "walk_guided_fraction", "walk_roulette_below", "albedo_inversion": "deon" | "chiang"}.
+/// "walk_guided_fraction", "walk_roulette_below", "albedo_inversion": "deon" | "chiang",
+/// "nee_every_light_max"}.
 IntegratorSettings parse_integrator_settings(const Params& p);
 
 }  // namespace blanch

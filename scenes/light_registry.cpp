@@ -22,8 +22,13 @@ static std::shared_ptr<const Light> create_rect(const Params& p) {
         throw p.error("size", "both sides must be in (0, 1e6] metres");
     Rgb L = p.get_vec3("radiance", Rgb(10));
     if (L.x < 0 || L.y < 0 || L.z < 0) throw p.error("radiance", "must be >= 0");
-    return std::make_shared<RectLight>(p.get_vec3("center", Vec3(0, 0.5f, 0), kMaxCoordinateM), n,
-                                       size, L);
+    std::string sampling = p.get_string("sampling", "solid-angle");
+    if (sampling != "solid-angle" && sampling != "area")
+        throw p.error("sampling", "unknown rect light sampling '" + sampling +
+                                      "' (expected solid-angle or area)");
+    return std::make_shared<RectLight>(
+        p.get_vec3("center", Vec3(0, 0.5f, 0), kMaxCoordinateM), n, size, L,
+        sampling == "area" ? RectSampling::Area : RectSampling::SolidAngle);
 }
 
 static std::shared_ptr<const Light> create_sphere(const Params& p) {

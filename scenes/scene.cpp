@@ -136,9 +136,7 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
         }
     }
     if (scene.lights.empty()) scene.lights.push_back(std::make_shared<EnvironmentLight>(Rgb(1.0f)));
-    std::vector<float> power;
     for (size_t i = 0; i < scene.lights.size(); ++i) {
-        power.push_back(std::max(1e-6f, scene.lights[i]->power(scene.center, scene.radius)));
         if (scene.lights[i]->is_infinite()) {
             if (scene.environment_index >= 0)
                 throw InputError(job.source ? job.source->path : "<job>",
@@ -147,7 +145,6 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
             scene.environment_index = int(i);
         }
     }
-    scene.light_pick = Distribution1D(power);
     return scene;
 }
 

@@ -6,7 +6,6 @@
 
 #include "bsdf/material.h"
 #include "core/camera.h"
-#include "core/distribution.h"
 #include "core/embree_scene.h"
 #include "core/gltf.h"
 #include "core/light.h"
@@ -24,7 +23,6 @@ struct Scene {
     std::vector<std::unique_ptr<Material>> materials;  // indexed by SurfaceHit::material
     int object_material = -1;  // index in `materials` of the held object's surface, -1: none
     std::vector<std::shared_ptr<const Light>> lights;
-    Distribution1D light_pick;   // by approximate power
     int environment_index = -1;  // the infinite light in `lights`, or -1
     Camera camera;
     Vec3 center;

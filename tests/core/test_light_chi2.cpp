@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "core/environment_light.h"
+#include "core/rect_light.h"
 #include "core/sphere_light.h"
 #include "tests/bsdf/chi2.h"
 
@@ -22,7 +23,7 @@ using namespace blanch::test;
 
 namespace {
 
-constexpr int kCases = 3;
+constexpr int kCases = 7;
 const double kAlpha = sidak_alpha(0.01, kCases* kChi2Runs);
 
 void expect_fits(const std::vector<Chi2Result>& runs, const std::string& what) {
@@ -43,7 +44,38 @@ void sphere_case(Vec3 receiver, Vec3 axis, float distance, float radius, const s
     expect_fits(chi2_test_runs(sampler, density, Chi2Options{}, kChi2Runs), what);
 }
 
+// A rect light seen from `receiver`: directions must be uniform over its solid angle (the
+// spherical-rectangle sampler) or follow the area pdf, whichever it was built with; pdf()
+// is the density the test integrates.
+void rect_case(Vec3 receiver, Vec3 center, Vec3 normal, Vec2 size, RectSampling sampling,
+               const std::string& what) {
+    RectLight light(center, normal, size, Rgb(1.0f), sampling);
+    auto sampler = [&](float, Vec2 u) -> std::optional<Vec3> {
+        auto s = light.sample(receiver, u);
+        return s ? std::optional<Vec3>(s->wi) : std::nullopt;
+    };
+    auto density = [&](Vec3 wi) { return light.pdf(receiver, wi); };
+    expect_fits(chi2_test_runs(sampler, density, Chi2Options{}, kChi2Runs), what);
+}
+
 }  // namespace
+
+// Near a large tilted light (most of a hemisphere: where solid angle and area sampling differ
+// most), at a moderate distance off the light's axis, and far away; catches a spherical-rectangle
+// sampler whose u or v mapping is not area-preserving (e.g. linear in the angle au), or a
+// pdf() that disagrees with what sample() draws.
+TEST(LightChi2, RectLightSamplesItsSolidAngleUniformly) {
+    const Vec3 receiver(0.05f, -0.1f, 0.02f);
+    rect_case(receiver, Vec3(0.1f, 0.15f, 0.3f), Vec3(-0.2f, -0.3f, -1), Vec2(1.2f, 0.8f),
+              RectSampling::SolidAngle, "solid angle, near (large)");
+    rect_case(receiver, Vec3(0.4f, 0.3f, 0.6f), Vec3(-0.5f, -0.4f, -1), Vec2(0.6f, 0.5f),
+              RectSampling::SolidAngle, "solid angle, off-axis");
+    // Far (under kAreaSamplingBelowSr): the solid-angle mode samples by area there.
+    rect_case(receiver, Vec3(0.9f, 0.6f, 1.2f), Vec3(-0.5f, -0.4f, -1), Vec2(0.6f, 0.3f),
+              RectSampling::SolidAngle, "solid angle mode, far (by area)");
+    rect_case(receiver, Vec3(0.1f, 0.15f, 0.3f), Vec3(-0.2f, -0.3f, -1), Vec2(1.2f, 0.8f),
+              RectSampling::Area, "area, near (large)");
+}
 
 TEST(LightChi2, SphereLightSamplesItsConeUniformly) {
     const Vec3 receiver(0.3f, -0.2f, 0.1f), axis(0.6f, 0.3f, 0.74f);

@@ -9,6 +9,7 @@
 #include "core/rect_light.h"
 #include "core/sampling.h"
 #include "core/sphere_light.h"
+#include "core/spherical_rectangle.h"
 
 using namespace blanch;
 
@@ -78,8 +79,10 @@ TEST(Lights, EnvironmentMapSamplingMatchesPdfAndIsUnbiased) {
 
 TEST(Lights, AreaLightSamplesMatchTheirPdfAndIntegrateToOne) {
     RectLight rect(Vec3(0, 1, 0), Vec3(0.2f, -1, 0.1f), Vec2(0.5f, 0.3f), Rgb(5));
+    RectLight rect_area(Vec3(0, 1, 0), Vec3(0.2f, -1, 0.1f), Vec2(0.5f, 0.3f), Rgb(5),
+                        RectSampling::Area);
     SphereLight sphere(Vec3(0.5f, 0.8f, -0.2f), 0.25f, Rgb(3));
-    const Light* lights[2] = {&rect, &sphere};
+    const Light* lights[3] = {&rect, &rect_area, &sphere};
     Pcg32 rng(3);
     for (const Light* l : lights) {
         Vec3 p(0.1f, 0, 0.05f);
@@ -104,8 +107,10 @@ TEST(Lights, AreaLightSamplesMatchTheirPdfAndIntegrateToOne) {
 
 // A one-sided rect light seen from below its emitting side gives irradiance E = ∫ L cos dω;
 // the light-sampled estimate must match a cosine-hemisphere estimate of the same integral.
-TEST(Lights, RectLightIrradianceAgreesBetweenEstimators) {
-    RectLight rect(Vec3(0, 1, 0), Vec3(0, -1, 0), Vec2(1.0f, 1.0f), Rgb(2));
+class RectLightIrradiance : public ::testing::TestWithParam<RectSampling> {};
+
+TEST_P(RectLightIrradiance, AgreesBetweenEstimatorsAndWithTheClosedForm) {
+    RectLight rect(Vec3(0, 1, 0), Vec3(0, -1, 0), Vec2(1.0f, 1.0f), Rgb(2), GetParam());
     Pcg32 rng(4);
     Estimate by_light, by_cosine;
     for (int i = 0; i < 200000; ++i) {
@@ -124,6 +129,44 @@ TEST(Lights, RectLightIrradianceAgreesBetweenEstimators) {
     double x = 0.5, q = x / std::sqrt(1 + x * x);
     double analytic = 4 * 2.0 / 2 * (2 * q * std::atan(q));
     EXPECT_NEAR(by_light.mean(), analytic, 4 * by_light.stderr_());
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, RectLightIrradiance,
+                         ::testing::Values(RectSampling::SolidAngle, RectSampling::Area),
+                         [](const auto& info) {
+                             return info.param == RectSampling::Area ? "ByArea" : "BySolidAngle";
+                         });
+
+// The spherical rectangle's solid angle against the closed form for a rectangle a × b centred
+// at distance d, Ω = 4 asin(a b / sqrt((a² + 4d²)(b² + 4d²))), and against the sum of its four
+// corner rectangles for an off-centre receiver (solid angles add); from a grazing receiver
+// nearly in the plane it stays finite and non-negative; far away it is A / d².
+TEST(SphericalRectangle, SolidAngleMatchesTheClosedForm) {
+    auto centred = [](double a, double b, double d) {
+        return 4 * std::asin(a * b / std::sqrt((a * a + 4 * d * d) * (b * b + 4 * d * d)));
+    };
+    const Vec3 o(0.1f, -0.2f, 0.3f);
+    for (double d : {0.05, 0.5, 3.0}) {
+        const float a = 0.4f, b = 0.9f;
+        SphericalRectangle sr(o, o + Vec3(-a / 2, -b / 2, float(d)), Vec3(a, 0, 0), Vec3(0, b, 0));
+        EXPECT_NEAR(sr.solid_angle(), centred(a, b, d), 1e-5 * centred(a, b, d)) << d;
+    }
+    // Off-centre: the receiver's foot point splits the rectangle [-0.1, 0.5] x [-0.3, 0.2]
+    // at height 0.25 into four corner rectangles of the quadrant formula Ω(x, y) =
+    // asin(x y / sqrt((x² + d²)(y² + d²))), the centred formula's quarter.
+    auto corner = [](double x, double y, double d) {
+        return std::asin(x * y / std::sqrt((x * x + d * d) * (y * y + d * d)));
+    };
+    SphericalRectangle sr(Vec3(0), Vec3(-0.1f, -0.3f, 0.25f), Vec3(0.6f, 0, 0), Vec3(0, 0.5f, 0));
+    double sum = corner(0.1, 0.3, 0.25) + corner(0.5, 0.3, 0.25) + corner(0.1, 0.2, 0.25) +
+                 corner(0.5, 0.2, 0.25);
+    EXPECT_NEAR(sr.solid_angle(), sum, 1e-5 * sum);
+    SphericalRectangle far(Vec3(0), Vec3(-0.05f, -0.05f, 100), Vec3(0.1f, 0, 0), Vec3(0, 0.1f, 0));
+    EXPECT_NEAR(far.solid_angle(), 0.01 / 1e4, 1e-3 * 0.01 / 1e4);
+    SphericalRectangle grazing(Vec3(0, 0, 0.999999f), Vec3(-1, -1, 1), Vec3(2, 0, 0),
+                               Vec3(0, 2, 0));
+    EXPECT_GE(grazing.solid_angle(), 0.0);
+    EXPECT_TRUE(std::isfinite(grazing.solid_angle()));
 }
 
 // A light moved rigidly answers every query as the same light built at the moved pose: a

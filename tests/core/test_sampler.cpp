@@ -44,6 +44,36 @@ TEST(Sampler, EveryDimensionPairIsA02Net) {
     }
 }
 
+// Adaptive and progressive rendering stop a pixel after a power-of-two prefix of its samples
+// (16, 32, ...) of a larger budget: every such prefix must itself be a (0,m,2)-net, which
+// holds only if the index shuffle maps the prefix to an aligned block of Sobol indices
+// (Burley 2020's nested scramble of the index, high bits deciding the low bits' flips).
+TEST(Sampler, PowerOfTwoPrefixesOfTheBudgetAreNets) {
+    const uint32_t spp = 256;
+    for (uint32_t seed : {1u, 9u}) {
+        Sampler s(spp, seed);
+        for (uint32_t prefix : {4u, 16u, 64u}) {
+            int m = 0;
+            while ((1u << m) < prefix) ++m;
+            for (int pair = 0; pair < 4; ++pair) {
+                std::vector<Vec2> pts;
+                for (uint32_t i = 0; i < prefix; ++i) {
+                    s.start_pixel_sample(11, 2, i);
+                    for (int k = 0; k < pair; ++k) s.get_2d();
+                    pts.push_back(s.get_2d());
+                }
+                for (int lx = 0; lx <= m; ++lx) {
+                    int nx = 1 << lx, ny = int(prefix) / nx;
+                    std::set<int> cells;
+                    for (Vec2 p : pts) cells.insert(int(p.x * nx) * ny + int(p.y * ny));
+                    EXPECT_EQ(cells.size(), prefix)
+                        << "prefix " << prefix << " pair " << pair << " boxes " << nx << "x" << ny;
+                }
+            }
+        }
+    }
+}
+
 TEST(Sampler, OneDimensionalValuesAreStratifiedForNonPowerOfTwoCounts) {
     const uint32_t spp = 48;
     Sampler s(spp, 1);

@@ -68,12 +68,8 @@ inline Scene make_scene(TriangleMesh mesh, Rgb albedo,
     Vec3 lo = s.geometry->bounds_min(), hi = s.geometry->bounds_max();
     s.center = (lo + hi) * 0.5f;
     s.radius = 0.5f * length(hi - lo);
-    std::vector<float> power;
-    for (size_t i = 0; i < s.lights.size(); ++i) {
-        power.push_back(std::max(1e-6f, s.lights[i]->power(s.center, s.radius)));
+    for (size_t i = 0; i < s.lights.size(); ++i)
         if (s.lights[i]->is_infinite()) s.environment_index = int(i);
-    }
-    s.light_pick = Distribution1D(power);
     s.camera = Camera(cam, width, height);
     return s;
 }

@@ -163,7 +163,6 @@ TEST(Skin, ThinBacklitSheetGlowsOnlyInSubsurfaceMode) {
         s.materials.push_back(std::make_unique<SkinMaterial>(tex, FingerCoefficients{}, p));
         s.lights = {std::make_shared<RectLight>(Vec3(0, 0, -0.1f), Vec3(0, 0, 1), Vec2(0.1f, 0.1f),
                                                 Rgb(10))};
-        s.light_pick = Distribution1D(std::vector<float>{1.0f});
         s.center = Vec3(0);
         s.radius = 0.1f;
         CameraParams cam;
