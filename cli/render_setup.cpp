@@ -27,6 +27,17 @@ void JobOverrides::add_to(ArgParser& p, unsigned which) {
     if (which & kForce)
         p.option("--force", "FINGER=N", "force on a finger in newtons (repeatable), e.g. index=10",
                  &forces);
+    if (which & kAdaptive) {
+        p.option("--noise-threshold", "T",
+                 "adaptive sampling: a pixel stops once its relative error is below T (0..1, "
+                 "e.g. 0.02; 0 turns it off); --spp is then the most a pixel takes (default: "
+                 "the job's render.noise_threshold)",
+                 &noise_threshold);
+        p.option("--min-spp", "N",
+                 "samples every pixel takes before adaptive sampling may stop it (default: "
+                 "the job's render.min_spp, 16)",
+                 &min_spp);
+    }
     if (which & kQuiet) p.flag("-q,--quiet", "no progress output", &quiet);
 }
 
@@ -72,9 +83,13 @@ RenderOptions render_options(const JobOverrides& o) {
 }
 
 RenderedJob render_and_write(const Job& job, const JobOverrides& o, const OutputSettings& out) {
+    return render_and_write(job, render_options(o), out);
+}
+
+RenderedJob render_and_write(const Job& job, const RenderOptions& ro, const OutputSettings& out) {
     GltfAsset asset = load_scene_asset(job);
     RenderedJob r{build_scene(job, asset), {}, {}};
-    r.result = render_image(r.scene, job.render, render_options(o));
+    r.result = render_image(r.scene, job.render, ro);
     r.written = write_render_output(job.output, r.result.film, out);
     return r;
 }
@@ -99,6 +114,15 @@ Job load_job_with_overrides(const JobOverrides& o) {
         throw UsageError("--seed must be >= 0, got " + std::to_string(o.seed));
     if (o.seed != kNotGiven) job.render.seed = uint32_t(o.seed);
     if (o.threads < 0) throw UsageError("--threads must be >= 0");
+    if (o.noise_threshold != -1) {
+        if (!(o.noise_threshold >= 0 && o.noise_threshold <= 1))
+            throw UsageError("--noise-threshold must be in [0, 1]");
+        job.render.noise_threshold = float(o.noise_threshold);
+    }
+    if (o.min_spp != kNotGiven) {
+        if (o.min_spp < 1) throw UsageError("--min-spp must be >= 1");
+        job.render.min_spp = o.min_spp;
+    }
     if (!o.res.empty()) {
         int w = 0, h = 0;
         char x = 0, extra = 0;

@@ -26,14 +26,17 @@ struct JobOverrides {
         kMode = 1u << 4,
         kForce = 1u << 5,
         kQuiet = 1u << 6,
-        kAll = 0x7fu,
+        kAdaptive = 1u << 7,
+        kAll = 0xffu,
     };
-    std::string job_path;  // empty: the built-in default job
-    std::string output;    // empty: the job's "output", else derived from the job's name
-    int spp = kNotGiven;   // kNotGiven: the job's
-    std::string res;       // "WxH"
-    int seed = kNotGiven;  // kNotGiven: the job's
-    int threads = 0;       // 0: all cores
+    std::string job_path;         // empty: the built-in default job
+    std::string output;           // empty: the job's "output", else derived from the job's name
+    int spp = kNotGiven;          // kNotGiven: the job's
+    std::string res;              // "WxH"
+    int seed = kNotGiven;         // kNotGiven: the job's
+    int threads = 0;              // 0: all cores
+    double noise_threshold = -1;  // < 0: the job's
+    int min_spp = kNotGiven;      // kNotGiven: the job's
     bool quiet = false;
     std::string mode;                                   // skin mode override
     std::vector<std::string> forces;                    // "finger=newtons", repeatable
@@ -66,6 +69,8 @@ struct RenderedJob {
 };
 /// Renders the job and writes job.output by its extension (renders/render_output.h).
 RenderedJob render_and_write(const Job& job, const JobOverrides& o, const OutputSettings& out);
+/// The same with render options of the caller's (time limit, cancel, per-round callback).
+RenderedJob render_and_write(const Job& job, const RenderOptions& ro, const OutputSettings& out);
 
 /// Loads the job (the file, or the data folder's jobs/default.json) and applies the
 /// overrides. job.output is -o if given, else the job's "output", else "<job name>.exr" in the

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -24,13 +25,14 @@ constexpr int kTile = 16;
 constexpr int kPacket = 16;  // camera rays per Embree packet
 const char* const kChannels[] = {"R",        "G",        "B",   "A",      "albedo.R", "albedo.G",
                                  "albedo.B", "N.X",      "N.Y", "N.Z",    "Z",        "shader.R",
-                                 "shader.G", "shader.B", "dq",  "finger", "id"};
-constexpr int kNumChannels = 17;
+                                 "shader.G", "shader.B", "dq",  "finger", "id",       "samples"};
+constexpr int kNumChannels = 18;
 }  // namespace
 
 double render_memory_bytes(int width, int height, size_t triangles) {
     const double film = double(width) * double(height) * kNumChannels * sizeof(float);
-    return 2 * film + 200.0 * double(triangles);
+    const double sums = double(width) * double(height) * 22 * sizeof(float);
+    return 2 * film + sums + 200.0 * double(triangles);
 }
 
 void check_render_memory(double needed, double available) {
@@ -49,13 +51,77 @@ void check_render_memory(double needed, double available) {
     if (needed > available) {
         char what[256];
         std::snprintf(what, sizeof what,
-                      "the render needs about %.1f GB (film of 17 float channels, a copy to "
+                      "the render needs about %.1f GB (film of 18 float channels, a copy to "
                       "write it, and the BVH), more than the %.1f GB of memory available; lower "
                       "the resolution (--res)",
                       needed / 1e9, available / 1e9);
         throw InputError("", what);
     }
 }
+
+std::vector<int> round_ends(int spp, bool progressive, int min_spp) {
+    if (!progressive) return {spp};
+    std::vector<int> ends;
+    int b = std::min(spp, std::max(kPacket, (min_spp + kPacket - 1) / kPacket * kPacket));
+    ends.push_back(b);
+    while (b < spp) {
+        b = std::min(spp, b + std::max(kPacket, b / 4 / kPacket * kPacket));
+        ends.push_back(b);
+    }
+    return ends;
+}
+
+double RenderStats::mean_spp() const {
+    return width > 0 && height > 0 ? double(samples) / (double(width) * height) : 0.0;
+}
+
+namespace {
+
+/// A pixel's sums over the samples it has taken, in sample-index order.
+struct PixelSums {
+    Rgb L{0, 0, 0}, L_even{0, 0, 0}, albedo{0, 0, 0}, shader{0, 0, 0};
+    Vec3 normal{0, 0, 0};
+    float depth = 0, alpha = 0, dq = 0, finger = -1, id = 0;
+    uint32_t n = 0;
+};
+
+void write_pixel(const PixelSums& p, float* px) {
+    float inv = p.n > 0 ? 1.0f / float(p.n) : 0.0f;
+    Rgb c = p.L * inv;
+    px[0] = c.x;
+    px[1] = c.y;
+    px[2] = c.z;
+    px[3] = p.alpha * inv;
+    float inv_hit = p.alpha > 0 ? 1.0f / p.alpha : 0.0f;
+    Rgb a = p.albedo * inv_hit;
+    Vec3 n = length(p.normal) > 0 ? normalize(p.normal) : Vec3(0);
+    px[4] = a.x;
+    px[5] = a.y;
+    px[6] = a.z;
+    px[7] = n.x;
+    px[8] = n.y;
+    px[9] = n.z;
+    px[10] = p.depth * inv_hit;
+    Rgb sa = p.shader * inv_hit;
+    px[11] = sa.x;
+    px[12] = sa.y;
+    px[13] = sa.z;
+    px[14] = p.dq * inv_hit;
+    px[15] = p.finger;
+    px[16] = p.id;
+    px[17] = float(p.n);
+}
+
+/// Relative error of a pixel's mean from its two interleaved halves (render_image.h).
+float relative_error(const PixelSums& p, float floor) {
+    if (p.n < 2) return std::numeric_limits<float>::infinity();
+    float n_even = float((p.n + 1) / 2), n_odd = float(p.n / 2);
+    Rgb even = p.L_even / n_even, odd = (p.L - p.L_even) / n_odd, mean = p.L / float(p.n);
+    float diff = std::abs(even.x - odd.x) + std::abs(even.y - odd.y) + std::abs(even.z - odd.z);
+    return diff / (2 * std::max(mean.x + mean.y + mean.z, floor));
+}
+
+}  // namespace
 
 RenderResult render_image(const Scene& scene, const RenderSettings& rs, const RenderOptions& opt) {
     check_render_memory(
@@ -65,111 +131,174 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     RenderResult result;
     result.stats.threads =
         int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+    result.stats.width = rs.width;
+    result.stats.height = rs.height;
     Image& film = result.film;
     film = Image(rs.width, rs.height, kNumChannels);
     film.channel_names.assign(kChannels, kChannels + kNumChannels);
+
+    const bool adaptive = rs.noise_threshold > 0;
+    const bool progressive = adaptive || opt.time_limit_s > 0 || bool(opt.on_round);
+    const std::vector<int> ends = round_ends(rs.spp, progressive, rs.min_spp);
+    const size_t n_pixels = size_t(rs.width) * size_t(rs.height);
+    std::vector<PixelSums> sums(n_pixels);
+    std::vector<uint8_t> active(n_pixels, 1);
+    std::vector<float> error(adaptive ? n_pixels : 0);
 
     int tiles_x = (rs.width + kTile - 1) / kTile, tiles_y = (rs.height + kTile - 1) / kTile;
     int n_tiles = tiles_x * tiles_y;
     PathIntegrator integrator(scene, rs.max_depth, opt.strategy, rs.integrator);
     GaussianFilter filter;
-    Progress progress(opt.label, uint64_t(n_tiles), "samples", opt.quiet);
+    Progress progress(opt.label, uint64_t(n_pixels) * uint64_t(rs.spp), "samples", opt.quiet);
     std::atomic<uint64_t> rays{0}, invalid{0};
+    std::atomic<bool> stopped{false};
+    std::atomic<uint64_t> round_samples{0};
     double cpu0 = process_cpu_seconds();
+    float floor = 0;
 
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, n_tiles, 1), [&](const tbb::blocked_range<int>& range) {
-            EmbreeScene::set_thread_flags();
-            Sampler sampler(uint32_t(rs.spp), rs.seed);
-            for (int tile = range.begin(); tile != range.end(); ++tile) {
-                int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-                int x1 = std::min(x0 + kTile, rs.width), y1 = std::min(y0 + kTile, rs.height);
-                uint64_t tile_rays = 0, tile_invalid = 0;
-                for (int y = y0; y < y1; ++y)
-                    for (int x = x0; x < x1; ++x) {
-                        Rgb L(0), albedo(0), shader(0);
-                        Vec3 normal(0);
-                        float depth = 0, alpha = 0, dq = 0, finger = -1, id = kIdBackground;
-                        // Camera rays of 16 samples at a time go to Embree as one coherent
-                        // packet; each path then continues on its own from its first hit.
-                        for (int s0 = 0; s0 < rs.spp; s0 += kPacket) {
-                            int n = std::min(kPacket, rs.spp - s0);
-                            Ray rays[kPacket];
-                            SurfaceHit hits[kPacket];
-                            bool found[kPacket];
-                            uint32_t resume_dim = 0;
-                            for (int k = 0; k < n; ++k) {
-                                sampler.start_pixel_sample(uint32_t(x), uint32_t(y),
-                                                           uint32_t(s0 + k));
-                                Vec2 offset = filter.sample(sampler.get_2d());
-                                Vec2 lens =
-                                    scene.camera.has_lens() ? sampler.get_2d() : Vec2(0.5f, 0.5f);
-                                rays[k] = scene.camera.generate_ray(
-                                    Vec2(float(x) + 0.5f + offset.x, float(y) + 0.5f + offset.y),
-                                    lens);
-                                resume_dim = sampler.dimension();
-                            }
-                            scene.geometry->intersect16(rays, n, hits, found);
-                            for (int k = 0; k < n; ++k) {
-                                int s = s0 + k;
-                                sampler.start_pixel_sample(uint32_t(x), uint32_t(y), uint32_t(s),
-                                                           resume_dim);
-                                PathSample ps = integrator.li(rays[k], sampler,
-                                                              found[k] ? &hits[k] : nullptr, true);
-                                tile_rays += ps.rays;
-                                if (!is_finite(ps.L)) {
-                                    ++tile_invalid;
-                                    continue;
-                                }
-                                L += ps.L;
-                                if (s == 0) {
-                                    finger = ps.hit ? ps.aovs.finger : -1.0f;
-                                    id = float(ps.object_id);
-                                }
-                                if (ps.hit) {
-                                    alpha += 1;
-                                    albedo += ps.aovs.albedo;
-                                    shader += ps.aovs.shader_albedo;
-                                    dq += ps.aovs.dq;
-                                    normal += ps.normal;
-                                    depth += ps.depth;
-                                }
-                            }
-                        }
-                        float inv = 1.0f / float(rs.spp);
-                        float* px = &film.pixels[(size_t(y) * rs.width + x) * kNumChannels];
-                        Rgb c = L * inv;
-                        px[0] = c.x;
-                        px[1] = c.y;
-                        px[2] = c.z;
-                        px[3] = alpha * inv;
-                        float inv_hit = alpha > 0 ? 1.0f / alpha : 0.0f;
-                        Rgb a = albedo * inv_hit;
-                        Vec3 n = length(normal) > 0 ? normalize(normal) : Vec3(0);
-                        px[4] = a.x;
-                        px[5] = a.y;
-                        px[6] = a.z;
-                        px[7] = n.x;
-                        px[8] = n.y;
-                        px[9] = n.z;
-                        px[10] = depth * inv_hit;
-                        Rgb sa = shader * inv_hit;
-                        px[11] = sa.x;
-                        px[12] = sa.y;
-                        px[13] = sa.z;
-                        px[14] = dq * inv_hit;
-                        px[15] = finger;
-                        px[16] = id;
+    int begin = 0;
+    for (size_t round = 0; round < ends.size(); ++round) {
+        const int end = ends[round];
+        round_samples = 0;
+        tbb::parallel_for(
+            tbb::blocked_range<int>(0, n_tiles, 1), [&](const tbb::blocked_range<int>& range) {
+                EmbreeScene::set_thread_flags();
+                Sampler sampler(uint32_t(rs.spp), rs.seed);
+                for (int tile = range.begin(); tile != range.end(); ++tile) {
+                    // The first round always completes (an image with holes helps no one); a
+                    // cancel stops anywhere, at a tile.
+                    if ((opt.cancel && opt.cancel->load()) ||
+                        (round > 0 && opt.time_limit_s > 0 &&
+                         progress.elapsed_s() >= opt.time_limit_s)) {
+                        stopped = true;
+                        continue;
                     }
-                rays += tile_rays;
-                invalid += tile_invalid;
-                progress.advance(1, uint64_t(x1 - x0) * uint64_t(y1 - y0) * uint64_t(rs.spp));
+                    int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+                    int x1 = std::min(x0 + kTile, rs.width), y1 = std::min(y0 + kTile, rs.height);
+                    uint64_t tile_rays = 0, tile_invalid = 0, tile_samples = 0;
+                    for (int y = y0; y < y1; ++y)
+                        for (int x = x0; x < x1; ++x) {
+                            const size_t pi = size_t(y) * rs.width + x;
+                            if (!active[pi]) continue;
+                            PixelSums& p = sums[pi];
+                            // Camera rays of 16 samples at a time go to Embree as one coherent
+                            // packet; each path then continues on its own from its first hit.
+                            int taken = end;
+                            for (int s0 = begin; s0 < end; s0 += kPacket) {
+                                if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) {
+                                    taken = s0;  // the pixel keeps the packets it finished
+                                    stopped = true;
+                                    break;
+                                }
+                                int n = std::min(kPacket, end - s0);
+                                Ray rays_[kPacket];
+                                SurfaceHit hits[kPacket];
+                                bool found[kPacket];
+                                uint32_t resume_dim = 0;
+                                for (int k = 0; k < n; ++k) {
+                                    sampler.start_pixel_sample(uint32_t(x), uint32_t(y),
+                                                               uint32_t(s0 + k));
+                                    Vec2 offset = filter.sample(sampler.get_2d());
+                                    Vec2 lens = scene.camera.has_lens() ? sampler.get_2d()
+                                                                        : Vec2(0.5f, 0.5f);
+                                    rays_[k] =
+                                        scene.camera.generate_ray(Vec2(float(x) + 0.5f + offset.x,
+                                                                       float(y) + 0.5f + offset.y),
+                                                                  lens);
+                                    resume_dim = sampler.dimension();
+                                }
+                                scene.geometry->intersect16(rays_, n, hits, found);
+                                for (int k = 0; k < n; ++k) {
+                                    int s = s0 + k;
+                                    sampler.start_pixel_sample(uint32_t(x), uint32_t(y),
+                                                               uint32_t(s), resume_dim);
+                                    PathSample ps = integrator.li(
+                                        rays_[k], sampler, found[k] ? &hits[k] : nullptr, true);
+                                    tile_rays += ps.rays;
+                                    if (!is_finite(ps.L)) {
+                                        ++tile_invalid;
+                                        continue;
+                                    }
+                                    p.L += ps.L;
+                                    if ((s & 1) == 0) p.L_even += ps.L;
+                                    if (s == 0) {
+                                        p.finger = ps.hit ? ps.aovs.finger : -1.0f;
+                                        p.id = float(ps.object_id);
+                                    }
+                                    if (ps.hit) {
+                                        p.alpha += 1;
+                                        p.albedo += ps.aovs.albedo;
+                                        p.shader += ps.aovs.shader_albedo;
+                                        p.dq += ps.aovs.dq;
+                                        p.normal += ps.normal;
+                                        p.depth += ps.depth;
+                                    }
+                                }
+                            }
+                            p.n = uint32_t(taken);
+                            tile_samples += uint64_t(taken - begin);
+                        }
+                    rays += tile_rays;
+                    invalid += tile_invalid;
+                    round_samples += tile_samples;
+                    progress.advance(tile_samples, tile_samples);
+                }
+            });
+        ++result.stats.rounds;
+        const bool last = round + 1 == ends.size() || stopped;
+        if (adaptive && !last) {
+            if (round == 0) {
+                // The brightness floor: 10 % of the mean pixel (a serial sum, so the same
+                // whatever the thread count).
+                double total = 0;
+                for (const PixelSums& p : sums)
+                    total += double((p.L.x + p.L.y + p.L.z) / float(p.n));
+                floor = float(0.1 * total / double(n_pixels));
+                floor = std::max(floor, 1e-8f);
             }
-        });
+            tbb::parallel_for(size_t(0), n_pixels, [&](size_t i) {
+                error[i] = active[i] ? relative_error(sums[i], floor) : 0.0f;
+            });
+            // A pixel goes on while it or a neighbour is above the threshold.
+            uint64_t skipped = 0;
+            for (int y = 0; y < rs.height; ++y)
+                for (int x = 0; x < rs.width; ++x) {
+                    size_t i = size_t(y) * rs.width + x;
+                    if (!active[i]) continue;
+                    bool go_on = false;
+                    for (int dy = -1; dy <= 1 && !go_on; ++dy)
+                        for (int dx = -1; dx <= 1 && !go_on; ++dx) {
+                            int xx = x + dx, yy = y + dy;
+                            if (xx < 0 || yy < 0 || xx >= rs.width || yy >= rs.height) continue;
+                            size_t j = size_t(yy) * rs.width + xx;
+                            go_on = active[j] && error[j] >= rs.noise_threshold;
+                        }
+                    if (!go_on) {
+                        active[i] = 2;  // stops after this round (set to 0 below)
+                        skipped += uint64_t(rs.spp - end);
+                    }
+                }
+            for (uint8_t& a : active)
+                if (a == 2) a = 0;
+            progress.advance(skipped, 0);
+        }
+        if (opt.on_round || last) {
+            tbb::parallel_for(size_t(0), n_pixels, [&](size_t i) {
+                write_pixel(sums[i], &film.pixels[i * kNumChannels]);
+            });
+            // A round the time limit skipped entirely has nothing new to show.
+            if (opt.on_round && round_samples > 0) opt.on_round(film, int(round));
+        }
+        begin = end;
+        if (last) break;
+    }
     progress.finish();
+    result.stats.stopped_early = stopped;
     result.stats.seconds = progress.elapsed_s();
     result.stats.cpu_seconds = process_cpu_seconds() - cpu0;
-    result.stats.samples = uint64_t(rs.width) * rs.height * rs.spp;
+    uint64_t samples = 0;
+    for (const PixelSums& p : sums) samples += p.n;
+    result.stats.samples = samples;
     result.stats.rays = rays;
     result.stats.invalid_samples = invalid;
     return result;

@@ -1,9 +1,23 @@
 // Renders a scene to a film image with AOV layers, in parallel over 16x16 tiles with TBB.
-// Each pixel is computed start to finish by one task, its samples in index order, with a
-// sampler seeded by (pixel, sample index, seed): the image is bit-identical whatever the
-// thread count. Non-finite samples are dropped and counted, never written to the film.
+// Each pixel's samples are taken in index order with a sampler seeded by (pixel, sample
+// index, seed), and accumulated in that order: the image is bit-identical whatever the thread
+// count. Non-finite samples are dropped and counted, never written to the film.
+//
+// Rounds: a plain render is one round of `spp` samples. Adaptive sampling
+// (RenderSettings::noise_threshold > 0) and progressive rendering (a time limit, a per-round
+// callback) take the samples in rounds of multiples of 16 (one camera packet), so the same
+// pixel gets the same packets either way: a threshold of 0 gives the plain render bit for bit.
+// After each round every pixel's relative error is estimated from its even and odd samples
+// (two interleaved half buffers, as Cycles' adaptive sampler does): err = Σc |even − odd| /
+// (2 max(Σc mean, floor)), floor = 10 % of the first round's mean pixel brightness, so black
+// pixels do not soak up samples. A pixel stops when it and its 8 neighbours are below the
+// threshold; decisions are made between rounds, from the pixels' own sums, so they too do not
+// depend on the thread count.
 #pragma once
+#include <atomic>
 #include <cstdint>
+#include <functional>
+#include <vector>
 
 #include "core/image.h"
 #include "renders/path_integrator.h"
@@ -16,6 +30,13 @@ struct RenderOptions {
     bool quiet = false;
     LightStrategy strategy = LightStrategy::Mis;
     std::string label = "render";
+    /// > 0: render progressive rounds and stop after the round (or, in the first round, the
+    /// tile) during which this many seconds have passed; the film holds what was done.
+    double time_limit_s = 0;
+    /// Set from another thread (a signal handler) to stop after the tiles in flight.
+    const std::atomic<bool>* cancel = nullptr;
+    /// Called with the film after every completed round of a progressive render.
+    std::function<void(const Image& film, int round)> on_round;
 };
 
 struct RenderStats {
@@ -25,25 +46,37 @@ struct RenderStats {
     uint64_t rays = 0;
     uint64_t invalid_samples = 0;  // NaN/Inf radiance dropped
     int threads = 0;
+    int rounds = 0;
+    bool stopped_early = false;  // by the time limit or a cancel, before every sample was taken
+    double mean_spp() const;
+    int width = 0, height = 0;
 };
 
 /// Film channels: R G B A, albedo.R/G/B, N.X/Y/Z, Z (depth, metres; 0 where nothing was hit),
 /// and the skin layers: shader.R/G/B (Figure 10 albedo), dq (hemoglobin quantity change),
 /// finger (stia finger index of the pixel's first sample, -1 off the fingertips), and id (the
-/// object ID of the first sample's first hit: 0 background, 1 hand, 2 held object; ObjectId).
+/// object ID of the first sample's first hit: 0 background, 1 hand, 2 held object; ObjectId),
+/// and samples (the samples the pixel took: spp, or fewer where adaptive sampling stopped it
+/// or a time limit ran out).
 struct RenderResult {
     Image film;
     RenderStats stats;
 };
 
-/// Bytes a render of `width` x `height` over `triangles` needs at its peak: the film (17 float
-/// channels), a copy of it for writing, and the BVH and mesh (about 200 bytes a triangle).
+/// Bytes a render of `width` x `height` over `triangles` needs at its peak: the film (18 float
+/// channels), a copy of it for writing, the per-pixel sums (22 floats), and the BVH and mesh
+/// (about 200 bytes a triangle).
 double render_memory_bytes(int width, int height, size_t triangles);
 
 /// Throws InputError (no file: the job as a whole) when `needed` exceeds `available` bytes,
 /// with both figures, before anything is allocated. `available` < 0: MemAvailable from
 /// /proc/meminfo (no check when it cannot be read).
 void check_render_memory(double needed, double available = -1);
+
+/// The sample counts at which the rounds of a render end (the last is spp): {spp} for a plain
+/// render; for a progressive one first min(spp, min_spp rounded up to 16), then steps of a
+/// quarter of the samples so far, in multiples of 16.
+std::vector<int> round_ends(int spp, bool progressive, int min_spp);
 
 /// Renders the scene; checks the memory estimate first (check_render_memory).
 RenderResult render_image(const Scene& scene, const RenderSettings& settings,

@@ -84,6 +84,8 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         job.render.spp = r.get_int("spp", 64, 1, 1 << 20);
         job.render.seed = uint32_t(r.get_int("seed", 0, 0));
         job.render.max_depth = r.get_int("max_depth", 8, 1, 1024);
+        job.render.noise_threshold = r.get_float("noise_threshold", 0.0f, 0.0f, 1.0f);
+        job.render.min_spp = r.get_int("min_spp", 16, 1, 1 << 20);
         r.check_unused();
     }
     if (top.has("integrator"))

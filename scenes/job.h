@@ -24,6 +24,8 @@ struct RenderSettings {
     int spp = 64;
     uint32_t seed = 0;
     int max_depth = 8;
+    float noise_threshold = 0;  // adaptive sampling's relative error target; 0: every pixel spp
+    int min_spp = 16;           // samples every pixel takes before adaptive sampling may stop it
     IntegratorSettings integrator;  // the job's "integrator" block
 };
 

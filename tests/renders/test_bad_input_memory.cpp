@@ -8,11 +8,12 @@
 using namespace blanch;
 
 TEST(RenderMemory, EstimateCountsFilmCopyAndBvh) {
-    // 1000 x 1000 x 17 floats = 68 MB, twice, plus 200 B a triangle.
-    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 0), 136e6);
-    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 1000), 136e6 + 200e3);
-    // The job limit 16384 x 16384 is 36.5 GB: no overflow in the arithmetic.
-    EXPECT_NEAR(render_memory_bytes(16384, 16384, 0), 36.51e9, 0.01e9);
+    // 1000 x 1000 x 18 floats = 72 MB, twice, the 22-float pixel sums (88 MB), plus 200 B a
+    // triangle.
+    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 0), 232e6);
+    EXPECT_DOUBLE_EQ(render_memory_bytes(1000, 1000, 1000), 232e6 + 200e3);
+    // The job limit 16384 x 16384 is 62.3 GB: no overflow in the arithmetic.
+    EXPECT_NEAR(render_memory_bytes(16384, 16384, 0), 62.28e9, 0.01e9);
 }
 
 TEST(RenderMemory, RefusedWithTheFiguresWhenItDoesNotFit) {
