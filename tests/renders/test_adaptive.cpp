@@ -232,8 +232,8 @@ TEST(AdaptiveCli, TimeLimitAndInterruptWriteTheSamplesTaken) {
         EXPECT_GE(at(t, samples, p), 16.0f);
         EXPECT_LT(at(t, samples, p), 1048576.0f);
     }
-    std::string cmd = "timeout --preserve-status -s INT 2 " + std::string(BLANCH_BINARY) + " render -q" + job +
-                      "-o " + (d / "i.exr").string() + " 2>/dev/null";
+    std::string cmd = "timeout --preserve-status -s INT 2 " + std::string(BLANCH_BINARY) +
+                      " render -q" + job + "-o " + (d / "i.exr").string() + " 2>/dev/null";
     int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 130);

@@ -182,7 +182,7 @@ TEST(CliOutputs, EachExtensionRoundTripsWithItsChannelsDepthAndEncoding) {
         {"d.tiff", "--bit-depth 16", "tiff", 3, OIIO::TypeDesc::UINT16},
         {"e.jpg", "", "jpeg", 3, OIIO::TypeDesc::UINT8},
         {"f.hdr", "", "hdr", 3, OIIO::TypeDesc::FLOAT},
-        {"g.exr", "", "openexr", 17, OIIO::TypeDesc::FLOAT},
+        {"g.exr", "", "openexr", 18, OIIO::TypeDesc::FLOAT},
     };
     for (const Case& c : cases) {
         CliResult r =
