@@ -57,12 +57,17 @@ def parse_args():
     ap.add_argument("--cycles", action="store_true", help="also measure Cycles")
     ap.add_argument("--cycles-arg", action="append", default=[])
     ap.add_argument("--blanch-arg", action="append", default=[])
+    ap.add_argument("--measure-arg", action="append", default=[],
+                    help="blanch arguments for the measured renders only, not the reference "
+                         "(e.g. --measure-arg=--noise-threshold=0.02: adaptive sampling judged "
+                         "against the fixed-spp reference)")
     ap.add_argument("--blanch", default=None, help="blanch binary (default build/blanch)")
     ap.add_argument("--out", default=os.path.join(ROOT, "renders", "out", "equal_error"))
     ap.add_argument("--json", default=None, help="also write the figures as JSON")
     ap.add_argument("--label", default=None, help="name of this configuration in the output")
     a = ap.parse_args()
     a.spp = [int(s) for s in a.spp.split(",") if s]
+    a.label_slug = re.sub(r"[^A-Za-z0-9]+", "_", a.label) + "_" if a.label else ""
     if a.seed == a.ref_seed:
         ap.error("--seed and --ref-seed must differ (a prefix of the reference hides the noise)")
     return a
@@ -102,9 +107,11 @@ class Blanch:
         self.version = subprocess.run([self.bin, "--version"], capture_output=True,
                                       text=True).stdout.strip()
 
-    def render(self, spp, seed, out):
+    def render(self, spp, seed, out, reference=False):
         cmd = [self.bin, "render", self.a.job, "--spp", str(spp), "--seed", str(seed),
                "--threads", str(self.a.threads), "-o", out] + self.a.blanch_arg
+        if not reference:
+            cmd += self.a.measure_arg
         if self.a.res:
             cmd += ["--res", self.a.res]
         text = run(cmd, out + ".log")
@@ -124,7 +131,7 @@ class Cycles:
         self.version = subprocess.run(["blender", "--version"], capture_output=True,
                                       text=True).stdout.splitlines()[0]
 
-    def render(self, spp, seed, out):
+    def render(self, spp, seed, out, reference=False):
         js = out + ".json"
         cmd = ["blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python",
                os.path.join(ROOT, "bench", "cycles_scene.py"), "--", "--job", self.a.job,
@@ -145,7 +152,7 @@ def reference(r, a, key_extra):
         print("%s: rendering the %d-spp reference (cached as %s)" % (r.name, a.ref_spp, path),
               file=sys.stderr)
         tmp = path[:-4] + ".tmp.exr"
-        r.render(a.ref_spp, a.ref_seed, tmp)
+        r.render(a.ref_spp, a.ref_seed, tmp, reference=True)
         os.replace(tmp, path)
     return read_rgba(path)
 
@@ -158,7 +165,7 @@ def measure(r, a, key_extra, mask=None):
     for spp in a.spp:
         best = None
         for k in range(a.runs):
-            out = os.path.join(a.out, "%s_%d.exr" % (r.name, spp))
+            out = os.path.join(a.out, "%s_%s%d.exr" % (r.name, a.label_slug, spp))
             t = r.render(spp, a.seed, out)
             best = t if best is None else min(best, t)
         img, _ = read_rgba(out)
