@@ -1,6 +1,7 @@
 // The skin material: Figure 10 of the paper at each hit, and the surface events of its modes.
 #include "bsdf/skin_material.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bsdf/albedo_inversion.h"
@@ -12,12 +13,19 @@ namespace {
 /// The stia texel's finger index is read from the nearest texel: interpolating an index
 /// between a finger and its neighbour would name a third finger (paper 5.2: "some care is
 /// necessary ... so that the blue component can be correctly cast to an integer").
-int nearest_finger(const Image& stia, Vec2 uv) {
-    int x = int(std::floor(uv.x * float(stia.width))) % stia.width;
-    int y = int(std::floor(uv.y * float(stia.height))) % stia.height;
-    if (x < 0) x += stia.width;
-    if (y < 0) y += stia.height;
-    return int(std::lround(stia.at(x, y, 2)));
+int nearest_finger(const Texture& stia, Vec2 uv) {
+    const Image& img = stia.image();
+    int x = int(std::floor(uv.x * float(img.width))), y = int(std::floor(uv.y * float(img.height)));
+    if (stia.wrap_mode() == TextureWrap::ClampToEdge) {
+        x = std::clamp(x, 0, img.width - 1);
+        y = std::clamp(y, 0, img.height - 1);
+    } else {
+        x %= img.width;
+        y %= img.height;
+        if (x < 0) x += img.width;
+        if (y < 0) y += img.height;
+    }
+    return int(std::lround(img.at(x, y, 2)));
 }
 }  // namespace
 
@@ -28,7 +36,7 @@ SkinSample SkinMaterial::evaluate(Vec2 uv) const {
     if (!tex_->stia.valid()) return s;
     float a = std::clamp(tex_->stia.sample(uv, 3), 0.0f, 1.0f);
     if (a <= 0) return s;
-    int finger = nearest_finger(tex_->stia.image(), uv);
+    int finger = nearest_finger(tex_->stia, uv);
     if (finger < 0 || finger >= kFingers) return s;
     Vec2 st(tex_->stia.sample(uv, 0), tex_->stia.sample(uv, 1));
     const auto& y = y_[size_t(finger)];

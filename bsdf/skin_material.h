@@ -40,6 +40,10 @@ enum class SkinCalibration {
 };
 
 /// Textures and pigment shared by every frame of a job.
+/// stia and eigen are frames, not tiles: build them with TextureWrap::ClampToEdge (as
+/// SkinResources does), so that a lookup at the atlas's or the model frame's edge holds the
+/// edge texel instead of reading the opposite edge (a finger chart at u = 1 must not reach
+/// u = 0, the fingertip row of the eigen textures must not reach the knuckle row).
 struct SkinTextures {
     Texture base;   // linear RGB albedo on the hand's UV atlas (with the zero-force image pasted)
     Texture stia;   // 4 channels: s, t (into the eigen textures), finger index, alpha

@@ -1,6 +1,10 @@
-// Bilinear RGB texture lookup with repeat wrapping, in glTF's uv convention (v = 0 at the
-// top row of the image, which is row 0 of core/image.h).
+// Bilinear RGB texture lookup in glTF's uv convention (v = 0 at the top row of the image,
+// which is row 0 of core/image.h). Addressing beyond the outer texel centres: Repeat wraps to
+// the opposite edge (glTF's default sampler, for tiling images); ClampToEdge holds the edge
+// texel, for images that are a frame rather than a tile (the skin's stia atlas and eigen
+// textures: a lookup at the fingertip's edge must not read the knuckle's row).
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -8,10 +12,14 @@
 
 namespace blanch {
 
+enum class TextureWrap { Repeat, ClampToEdge };
+
 class Texture {
   public:
     Texture() = default;
-    explicit Texture(std::shared_ptr<const Image> img) : img_(std::move(img)) {}
+    explicit Texture(std::shared_ptr<const Image> img, TextureWrap wrap = TextureWrap::Repeat)
+        : img_(std::move(img)), wrap_(wrap) {}
+    TextureWrap wrap_mode() const { return wrap_; }
     bool valid() const { return img_ && !img_->empty(); }
     int channels() const { return img_ ? img_->channels : 0; }
     const Image& image() const { return *img_; }
@@ -37,8 +45,8 @@ class Texture {
         float x = uv.x * float(W) - 0.5f, y = uv.y * float(H) - 0.5f;
         float fx = std::floor(x), fy = std::floor(y);
         float tx = x - fx, ty = y - fy;
-        int x0 = wrap(int(fx), W), x1 = wrap(int(fx) + 1, W), y0 = wrap(int(fy), H),
-            y1 = wrap(int(fy) + 1, H);
+        int x0 = address(int(fx), W), x1 = address(int(fx) + 1, W), y0 = address(int(fy), H),
+            y1 = address(int(fy) + 1, H);
         w[0] = (1 - tx) * (1 - ty);
         w[1] = tx * (1 - ty);
         w[2] = (1 - tx) * ty;
@@ -48,11 +56,13 @@ class Texture {
         idx[2] = y1 * W + x0;
         idx[3] = y1 * W + x1;
     }
-    static int wrap(int i, int n) {
+    int address(int i, int n) const {
+        if (wrap_ == TextureWrap::ClampToEdge) return std::clamp(i, 0, n - 1);
         int m = i % n;
         return m < 0 ? m + n : m;
     }
     std::shared_ptr<const Image> img_;
+    TextureWrap wrap_ = TextureWrap::Repeat;
 };
 
 }  // namespace blanch

@@ -29,7 +29,7 @@ std::shared_ptr<const SkinTextures> SkinResources::textures(const std::string& m
     if (it != textures_.end()) return it->second;
     auto tex = std::make_shared<SkinTextures>();
     tex->sigma_h = m->sigma_h;
-    tex->eigen = Texture(std::make_shared<const Image>(m->eigen));
+    tex->eigen = Texture(std::make_shared<const Image>(m->eigen), TextureWrap::ClampToEdge);
     Image stia, base;
     if (stia_path.empty() || base_path.empty()) {
         BakeOptions opt;
@@ -43,7 +43,7 @@ std::shared_ptr<const SkinTextures> SkinResources::textures(const std::string& m
     if (stia.channels != 4)
         throw InputError(stia_path, "a stia texture needs 4 channels (s, t, finger, alpha)");
     if (base.channels < 3) throw InputError(base_path, "a base texture needs RGB channels");
-    tex->stia = Texture(std::make_shared<const Image>(std::move(stia)));
+    tex->stia = Texture(std::make_shared<const Image>(std::move(stia)), TextureWrap::ClampToEdge);
     tex->base = Texture(std::make_shared<const Image>(std::move(base)));
     textures_[key] = tex;
     return tex;

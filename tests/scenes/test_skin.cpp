@@ -124,6 +124,119 @@ TEST(Skin, ForceWhitensTheDistalNailOfThePressedFingerOnly) {
     }
 }
 
+// Issue 14's yellow blotch: the model must change the skin only inside a finger's mask. For
+// each finger pressed alone at a large force, every point of the atlas whose bilinear stia
+// lookup can reach no texel of that finger's mask (its texel and the 8 around it, the atlas
+// not wrapping) must have dq exactly 0 and exactly the naive albedo. Sampled at the texel's
+// centre and near its four corners, where the lookups reach farthest.
+TEST(Skin, DqIsZeroOutsideEachFingersMask) {
+    const Image& stia = fixture().tex->stia.image();
+    const int W = stia.width, H = stia.height;
+    for (int finger = 0; finger < 5; ++finger) {
+        FingerForces forces{0, 0, 0, 0, 0};
+        forces[size_t(finger)] = 11.0;
+        SkinMaterial m = material_at(forces);
+        auto in_mask = [&](int x, int y) {
+            return stia.at(x, y, 3) > 0 && std::lround(stia.at(x, y, 2)) == finger;
+        };
+        size_t outside = 0, inside_changed = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                if (in_mask(x, y)) {
+                    if (m.evaluate({(x + 0.5f) / W, (y + 0.5f) / H}).dq != 0) ++inside_changed;
+                    continue;
+                }
+                bool reach = false;
+                for (int j = std::max(0, y - 1); j <= std::min(H - 1, y + 1); ++j)
+                    for (int i = std::max(0, x - 1); i <= std::min(W - 1, x + 1); ++i)
+                        reach = reach || in_mask(i, j);
+                if (reach) continue;
+                for (Vec2 o : {Vec2(0.5f, 0.5f), Vec2(0.01f, 0.01f), Vec2(0.99f, 0.01f),
+                               Vec2(0.01f, 0.99f), Vec2(0.99f, 0.99f)}) {
+                    Vec2 uv((float(x) + o.x) / float(W), (float(y) + o.y) / float(H));
+                    SkinSample s = m.evaluate(uv);
+                    ASSERT_EQ(s.dq, 0.0f) << "finger " << finger << " texel " << x << "," << y;
+                    ASSERT_EQ(s.shader_albedo, s.base)
+                        << "finger " << finger << " texel " << x << "," << y;
+                }
+                ++outside;
+            }
+        EXPECT_GT(outside, size_t(W) * size_t(H) / 2) << "finger " << finger;
+        EXPECT_GT(inside_changed, 100u) << "finger " << finger << ": the force changes nothing";
+    }
+}
+
+namespace {
+
+/// Hand-made skin textures: a stia atlas and eigen textures, with the addressing given.
+std::shared_ptr<SkinTextures> tiny_skin(const Image& stia, const Image& eigen, TextureWrap wrap) {
+    auto tex = std::make_shared<SkinTextures>();
+    Image base(stia.width, stia.height, 3);
+    for (int y = 0; y < base.height; ++y)
+        for (int x = 0; x < base.width; ++x) base.set_rgb(x, y, Rgb(0.6f, 0.4f, 0.3f));
+    tex->base = Texture(std::make_shared<const Image>(base));
+    tex->stia = Texture(std::make_shared<const Image>(stia), wrap);
+    tex->eigen = Texture(std::make_shared<const Image>(eigen), wrap);
+    return tex;
+}
+
+Image filled(int w, int h, std::vector<float> texel) {
+    Image img(w, h, int(texel.size()));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (size_t c = 0; c < texel.size(); ++c) img.at(x, y, int(c)) = texel[c];
+    return img;
+}
+
+}  // namespace
+
+// A finger's chart on the atlas's right edge (column 7 of 8) must not reach the left edge,
+// where another finger's region starts (columns 0-1, outside its mask): the atlas is a frame,
+// not a tile. Repeat addressing (the code before the fix) blended the right edge's alpha into
+// the left edge and changed the skin there with the left finger's coefficients.
+TEST(Skin, AFingerChartAtTheAtlasEdgeDoesNotReachTheOppositeEdge) {
+    Image stia = filled(8, 8, {0, 0, -1, 0});
+    for (int y = 0; y < 8; ++y) {
+        for (int c = 0; c < 4; ++c) stia.at(7, y, c) = std::vector<float>{0.5f, 0.5f, 1, 1}[c];
+        stia.at(6, y, 2) = 1;  // a finger's region is wider than its alpha
+        stia.at(0, y, 2) = stia.at(1, y, 2) = 3;
+    }
+    Image eigen = filled(4, 4, {0.1f, 0, 0, 0});
+    FingerCoefficients y{};
+    y[1][0] = y[3][0] = -5;
+    SkinMaterial clamped(tiny_skin(stia, eigen, TextureWrap::ClampToEdge), y, SkinParams{});
+    SkinMaterial wrapped(tiny_skin(stia, eigen, TextureWrap::Repeat), y, SkinParams{});
+    EXPECT_NE(clamped.evaluate({7.5f / 8, 0.5f}).dq, 0.0f);  // inside the chart: whitened
+    for (float v : {0.01f, 0.3f, 0.5f, 0.99f})
+        for (float u : {0.001f, 0.02f, 0.06f, 0.2f}) {
+            SkinSample s = clamped.evaluate({u, v});
+            EXPECT_EQ(s.dq, 0.0f) << u << "," << v;
+            EXPECT_EQ(s.shader_albedo, s.base) << u << "," << v;
+        }
+    // The fixture does exercise the edge: with wrapping, the left edge reads column 7.
+    EXPECT_NE(wrapped.evaluate({0.001f, 0.5f}).dq, 0.0f);
+}
+
+// The eigen textures are the model's frame: the fingertip at the top row, the finger running
+// off the bottom edge. A lookup in the top half-texel must hold the top row (0 here, beyond
+// the tip) and not blend in the bottom row's change, as Repeat addressing did.
+TEST(Skin, EigenLookupsHoldTheModelFramesEdge) {
+    Image stia = filled(4, 4, {0.5f, 0.05f, 1, 1});  // t = 0.05: 0.2 texel into the top row
+    Image eigen = filled(4, 4, {0, 0, 0, 0});
+    for (int x = 0; x < 4; ++x) eigen.at(x, 3, 0) = 0.05f;  // the knuckle row changes
+    FingerCoefficients y{};
+    y[1][0] = -10;
+    SkinMaterial clamped(tiny_skin(stia, eigen, TextureWrap::ClampToEdge), y, SkinParams{});
+    SkinMaterial wrapped(tiny_skin(stia, eigen, TextureWrap::Repeat), y, SkinParams{});
+    for (Vec2 uv : {Vec2(0.5f, 0.5f), Vec2(0.01f, 0.01f), Vec2(0.99f, 0.99f)}) {
+        SkinSample s = clamped.evaluate(uv);
+        EXPECT_EQ(s.finger, 1);
+        EXPECT_EQ(s.dq, 0.0f);
+        EXPECT_EQ(s.shader_albedo, s.base);
+    }
+    EXPECT_NE(wrapped.evaluate({0.5f, 0.5f}).dq, 0.0f);
+}
+
 // A thin sheet of skin lit only from behind: the side facing the camera receives no direct
 // light, so in shader mode it is dark (only the dim environment), while subsurface transport
 // carries the backlight through: translucency.
