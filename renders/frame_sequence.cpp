@@ -109,6 +109,16 @@ FrameSettings frame_settings(const Job& job, const SequenceFrame& f) {
     frame.precision(9);
     frame << "forces";
     for (float F : f.forces_n) frame << " " << F;
+    if (f.contacts)
+        for (size_t i = 0; i < f.contacts->size(); ++i) {
+            const ContactState& c = (*f.contacts)[i];
+            if (c.has(kContactCop))
+                frame << "; " << kFingerNames[i] << " cop " << float(c.cop_mm[0]) << " "
+                      << float(c.cop_mm[1]);
+            if (c.has(kContactSpread))
+                frame << "; " << kFingerNames[i] << " spread " << float(c.spread_mm);
+            if (c.has(kContactDip)) frame << "; " << kFingerNames[i] << " dip " << float(c.dip_deg);
+        }
     frame << "; " << f.caption;
     s.frame = frame.str();
     return s;
@@ -297,7 +307,17 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
     std::vector<std::shared_ptr<const Light>> job_lights;
     Pose scene_pose;
     std::optional<HeldObject> scene_object;
+    // What the materials were made for: a change of contact state alone swaps them.
+    auto same_contacts = [](const FingerContacts& a, const FingerContacts& b) {
+        for (size_t i = 0; i < a.size(); ++i)
+            if (a[i].fields != b[i].fields || a[i].force_n != b[i].force_n ||
+                a[i].cop_mm != b[i].cop_mm || a[i].spread_mm != b[i].spread_mm ||
+                a[i].dip_deg != b[i].dip_deg)
+                return false;
+        return true;
+    };
     FingerForces scene_forces{};
+    FingerContacts scene_contacts{};
     for (size_t k = 0; k < todo.size(); ++k) {
         const int n = todo[k];
         const SequenceFrame& f = frames[size_t(n - 1)];
@@ -311,6 +331,11 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
         auto start = std::chrono::steady_clock::now();
         Job jf = job;
         jf.forces_n = f.forces_n;
+        if (f.contacts) {
+            jf.contacts = *f.contacts;
+        } else {
+            for (size_t i = 0; i < jf.contacts.size(); ++i) jf.contacts[i].force_n = f.forces_n[i];
+        }
         const bool same_object = scene_object.has_value() == f.object.has_value() &&
                                  (!f.object || (scene_object->shape == f.object->shape &&
                                                 scene_object->pose == f.object->pose));
@@ -321,10 +346,12 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
             scene_pose = f.pose;
             scene_object = f.object;
             scene_forces = f.forces_n;
+            scene_contacts = jf.contacts;
             ++report.scene_builds;
-        } else if (scene_forces != f.forces_n) {
+        } else if (scene_forces != f.forces_n || !same_contacts(scene_contacts, jf.contacts)) {
             scene->materials = create_scene_materials(jf, asset, f.object.has_value());
             scene_forces = f.forces_n;
+            scene_contacts = jf.contacts;
         }
         const CameraParams cam = f.camera ? f.camera(job_camera) : job_camera;
         scene->camera = Camera(cam, w, h);

@@ -54,6 +54,9 @@ struct SequenceFrame {
     /// Move the scene's lights with the camera: the rigid motion that takes the job camera's
     /// eye and orientation to this frame's is applied to every light (core/moved_light.h).
     bool lights_follow_camera = false;
+    /// Each finger's full contact state (a trace's CoP, spread and DIP; force_n = forces_n);
+    /// none: the job's contact state at forces_n.
+    std::optional<FingerContacts> contacts = std::nullopt;
 };
 
 /// What a frame was rendered with (its .json sidecar).

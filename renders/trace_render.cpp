@@ -108,7 +108,7 @@ std::vector<PlotSpec> trace_coefficient_plot(const fitting::FingertipModel& mode
             PlotSeries s{kFingerNames[f], {}, {}, finger_colour(f), PlotSeries::Style::LinePoints};
             for (const TraceFrame& fr : frames) {
                 s.x.push_back(fr.time_s);
-                s.y.push_back(model.coefficients(fr.forces_n[f])[size_t(k)]);
+                s.y.push_back(model.coefficients(fr.contacts[f])[size_t(k)]);
             }
             p.series.push_back(std::move(s));
         }
@@ -165,6 +165,7 @@ TraceRenderResult render_trace(const Job& job, const TraceRenderOptions& o, std:
     for (const TraceFrame& f : result.frames) {
         SequenceFrame sf{f.number, f.forces_n, f.pose, std::nullopt, nullptr, caption(f, fingers)};
         if (trace.object && f.object_pose) sf.object = HeldObject{*trace.object, *f.object_pose};
+        sf.contacts = f.contacts;
         seq.push_back(std::move(sf));
     }
     if (auto cam = trace_camera(job, asset, result.frames, trace)) {

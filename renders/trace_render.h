@@ -59,7 +59,7 @@ PlotSpec trace_force_plot(const ForceTrace& trace, const std::vector<FingerForce
                           const std::vector<TraceFrame>& frames, const std::vector<size_t>& fingers,
                           bool filter);
 
-/// coefficients.png: one panel per component, y_k of each finger's force per frame.
+/// coefficients.png: one panel per component, y_k of each finger's contact state per frame.
 std::vector<PlotSpec> trace_coefficient_plot(const fitting::FingertipModel& model,
                                              const std::vector<TraceFrame>& frames,
                                              const std::vector<size_t>& fingers);

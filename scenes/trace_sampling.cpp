@@ -77,6 +77,25 @@ std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
             object[i] = last;
         }
     }
+    // Each finger's contact fields at every record, held the same way.
+    std::vector<FingerContacts> contact(rec.size());
+    for (size_t f = 0; f < kFingers; ++f) {
+        auto hold = [&](ContactField field, auto copy) {
+            const TraceRecord* last = nullptr;
+            for (const TraceRecord& r : rec)
+                if (r.contacts[f].has(field) && !last) last = &r;
+            for (size_t i = 0; i < rec.size(); ++i) {
+                if (rec[i].contacts[f].has(field)) last = &rec[i];
+                if (!last) continue;
+                copy(last->contacts[f], contact[i][f]);
+                contact[i][f].fields |= field;
+            }
+        };
+        hold(kContactCop, [](const ContactState& a, ContactState& b) { b.cop_mm = a.cop_mm; });
+        hold(kContactSpread,
+             [](const ContactState& a, ContactState& b) { b.spread_mm = a.spread_mm; });
+        hold(kContactDip, [](const ContactState& a, ContactState& b) { b.dip_deg = a.dip_deg; });
+    }
     const int count = trace_frame_count(trace, fps, max_frames);
     const double t0 = rec.front().time_s;
     std::vector<TraceFrame> frames(size_t(std::max(count, 0)));
@@ -90,9 +109,19 @@ std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
         double u = 0;
         if (b != a)
             u = std::clamp((f.time_s - rec[a].time_s) / (rec[b].time_s - rec[a].time_s), 0.0, 1.0);
+        auto lerp = [u](double x, double y) { return u == 0 || x == y ? x : x + u * (y - x); };
         for (size_t i = 0; i < 5; ++i) {
             f.forces_n[i] = filtered[a][i] + u * (filtered[b][i] - filtered[a][i]);
             f.raw_n[i] = rec[a].forces_n[i] + u * (rec[b].forces_n[i] - rec[a].forces_n[i]);
+            // Held fields are present at every record from the first that gave them on, and
+            // before it the first's value is used, so a and b have the same fields.
+            const ContactState &ca = contact[a][i], &cb = contact[b][i];
+            ContactState& c = f.contacts[i];
+            c.fields = ca.fields | kContactForce;
+            c.force_n = f.forces_n[i];
+            c.cop_mm = {lerp(ca.cop_mm[0], cb.cop_mm[0]), lerp(ca.cop_mm[1], cb.cop_mm[1])};
+            c.spread_mm = lerp(ca.spread_mm, cb.spread_mm);
+            c.dip_deg = lerp(ca.dip_deg, cb.dip_deg);
         }
         for (size_t j = 0; j < joints.size(); ++j) {
             const Quat &qa = held[j][a], &qb = held[j][b];

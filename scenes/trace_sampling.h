@@ -5,7 +5,10 @@
 // between the two records around t_k. A joint that a record does not name holds its value
 // from the latest earlier record that did, or its rest rotation before any record named it;
 // the held object's pose (records' "object_pose") is interpolated and held the same way, and
-// before the first record that gives it, that record's pose is used.
+// before the first record that gives it, that record's pose is used. Each finger's contact
+// state (records' "contact": CoP, spread, DIP) is interpolated and held the same way, field by
+// field; a field no record gives stays absent (the skin model's default), and the frame's
+// contact force is the frame's (filtered) force.
 #pragma once
 #include <optional>
 #include <vector>
@@ -23,6 +26,7 @@ struct TraceFrame {
     FingerForces raw_n{};                   // the raw forces, interpolated the same way (for plots)
     Pose pose;                              // every joint the trace names; empty if it names none
     std::optional<ObjectPose> object_pose;  // the held object (lerp + slerp), held like a joint
+    FingerContacts contacts{};              // force_n = forces_n; CoP, spread, DIP from the log
 };
 
 /// Frames one sequence may have unless the user allows more (`--max-frames`): 100000 is

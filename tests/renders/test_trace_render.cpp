@@ -424,3 +424,94 @@ TEST(TracePlots, FingersUseTheSharedPalette) {
     for (size_t a = 0; a < 5; ++a)
         for (size_t b = a + 1; b < 5; ++b) EXPECT_NE(finger_colour(a), finger_colour(b));
 }
+
+namespace {
+
+/// The default model with a contact spline over force and CoP x whose coefficients are the
+/// force spline's times (1 + 0.1 cop_x / mm), saved in `dir`; a job (the default job's view,
+/// tiny) that uses it.
+Job contact_model_job(const fs::path& dir) {
+    fitting::FingertipModel m = fitting::load_model(BLANCH_SOURCE_DIR "/scenes/models/default");
+    std::vector<std::vector<double>> x;
+    std::vector<fitting::Coefficients> y;
+    for (double f : {0.0, 2.0, 4.0, 6.0, 8.0, 11.0})
+        for (double cx : {-4.0, 0.0, 4.0}) {
+            if (f == 0 && cx != 0) continue;
+            auto c = m.coefficients(f);
+            fitting::Coefficients v{};
+            for (size_t k = 0; k < v.size(); ++k) v[k] = c[k] * (1 + 0.1 * cx);
+            x.push_back({f, cx});
+            y.push_back(v);
+        }
+    fitting::ContactModel cm;
+    cm.spline = fitting::ContactSpline::fit({fitting::ContactDim::Force, fitting::ContactDim::CopX},
+                                            x, y, {1.0, 1.0}, 0.0);
+    m.contact = cm;
+    fitting::save_model(m, (dir / "model").string());
+    std::ifstream in(BLANCH_SOURCE_DIR "/scenes/jobs/default.json");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto replace = [&](const std::string& from, const std::string& to) {
+        size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, from.size(), to);
+    };
+    replace("\"../models/default\"", "\"" + (dir / "model").string() + "\"");
+    replace("\"../assets/hand/right.glb\"",
+            "\"" BLANCH_SOURCE_DIR "/scenes/assets/hand/right.glb\"");
+    Job job = parse_job(text, (dir / "job.json").string(), dir.string());
+    job.render.width = job.render.height = 48;
+    job.render.spp = 1;
+    job.subdivision_level = 1;
+    return job;
+}
+
+double abs_dq_sum(const Image& img) {
+    for (int c = 0; c < img.channels; ++c)
+        if (img.channel_names[size_t(c)] == "dq") {
+            double s = 0;
+            for (size_t p = 0; p < size_t(img.width) * img.height; ++p)
+                s += std::abs(img.pixels[p * img.channels + size_t(c)]);
+            return s;
+        }
+    ADD_FAILURE() << "no dq layer";
+    return 0;
+}
+
+}  // namespace
+
+// Issue 14: `blanch trace` hands the logged contact state to the skin, not the force alone.
+// Two logs with the same forces and opposite centres of pressure, on a model whose blood
+// change grows with cop_x, render different changes (1.4 against 0.6 of the force's); the
+// frames and their sidecars record the CoP, so a log edited in its CoP alone renders again.
+TEST(TraceRender, LoggedContactStateReachesTheSkin) {
+    fs::path dir = scratch("contact");
+    Job job = contact_model_job(dir);
+    auto log_with = [&](double cop_x) {
+        std::ostringstream s;
+        for (double t : {0.0, 0.1})
+            s << "{\"t\": " << t << ", \"forces\": {\"index\": 8}, \"contact\": {\"index\": "
+              << "{\"cop_mm\": [" << cop_x << ", 0], \"dip_deg\": 5}}}\n";
+        return write_file(dir / ("cop" + std::to_string(int(cop_x)) + ".jsonl"), s.str());
+    };
+    std::ostringstream out;
+    TraceRenderOptions o = options(log_with(4), dir / "plus", "");
+    o.fps = 10;
+    TraceRenderResult plus = render_trace(job, o, out);
+    o = options(log_with(-4), dir / "minus", "");
+    o.fps = 10;
+    TraceRenderResult minus = render_trace(job, o, out);
+    ASSERT_EQ(plus.frames.size(), 2u);
+    EXPECT_EQ(plus.frames[0].contacts[1].cop_mm, (std::array<double, 2>{4, 0}));
+    EXPECT_EQ(plus.frames[1].contacts[1].dip_deg, 5);
+    EXPECT_EQ(minus.frames[0].forces_n, plus.frames[0].forces_n);
+    const double dq_plus = abs_dq_sum(frame(dir / "plus", 1)),
+                 dq_minus = abs_dq_sum(frame(dir / "minus", 1));
+    std::printf("  sum |dq|: cop_x +4 mm %.4f, -4 mm %.4f\n", dq_plus, dq_minus);
+    EXPECT_GT(dq_minus, 0.0);
+    EXPECT_GT(dq_plus, 1.8 * dq_minus);  // 1.4 / 0.6 = 2.33, less the spline's interpolation
+    // The -4 mm log rendered into the +4 mm folder: every frame is stale (the CoP changed).
+    o.dir = (dir / "plus").string();
+    TraceRenderResult again = render_trace(job, o, out);
+    EXPECT_EQ(again.sequence.stale, (std::vector<int>{1, 2}));
+    EXPECT_EQ(abs_dq_sum(frame(dir / "plus", 1)), dq_minus);
+}

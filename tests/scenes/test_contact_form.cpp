@@ -10,6 +10,7 @@
 #include "scenes/force_trace.h"
 #include "scenes/job.h"
 #include "scenes/skin_resources.h"
+#include "scenes/trace_sampling.h"
 
 using namespace blanch;
 
@@ -191,4 +192,40 @@ TEST(ContactSkin, CoefficientsComeFromTheFullContactStateOncePerFinger) {
     // The force of `forces` wins over a contact's own (the trace's filtered force per frame).
     contacts[2].force_n = 9;
     EXPECT_EQ(finger_coefficients(m, forces, contacts)[2], other[2]);
+}
+
+// blanch trace carries the logged contact state to the frames: each field interpolated on the
+// log's timeline like the forces, held where a record leaves it out (a simulated log drops CoP
+// and spread when a finger lifts), before its first record that record's value, absent when no
+// record gives it; the frame's contact force is the frame's force.
+TEST(ContactTrace, FramesInterpolateAndHoldTheLoggedContactState) {
+    ForceTrace t = parse_trace(
+        "{\"t\": 0, \"forces\": {\"index\": 2}, \"contact\": {\"index\": {\"dip_deg\": 10}}}\n"
+        "{\"t\": 0.1, \"forces\": {\"index\": 4}, \"contact\": {\"index\": {\"cop_mm\": [2, -1], "
+        "\"spread_mm\": 3, \"dip_deg\": 20}}}\n"
+        "{\"t\": 0.2, \"forces\": {\"index\": 6}, \"contact\": {\"index\": {\"cop_mm\": [4, 1], "
+        "\"spread_mm\": 5, \"dip_deg\": 30}}}\n"
+        "{\"t\": 0.3, \"forces\": {\"index\": 0}, \"contact\": {\"index\": {\"dip_deg\": 30}}}\n",
+        "c.jsonl", {});
+    std::vector<FingerForces> raw;
+    for (const TraceRecord& r : t.records) raw.push_back(r.forces_n);
+    std::vector<TraceFrame> f = sample_trace(t, raw, 20, {});  // 0, 0.05, ... 0.3 s
+    ASSERT_EQ(f.size(), 7u);
+    const ContactState &at0 = f[0].contacts[1], &at5 = f[1].contacts[1], &at15 = f[3].contacts[1],
+                       &at30 = f[6].contacts[1];
+    EXPECT_EQ(at0.fields, kContactForce | kContactCop | kContactSpread | kContactDip);
+    EXPECT_EQ(at0.cop_mm, (std::array<double, 2>{2, -1}));  // before its first record: that one's
+    EXPECT_EQ(at0.spread_mm, 3);
+    EXPECT_EQ(at0.dip_deg, 10);
+    EXPECT_NEAR(at5.dip_deg, 15, 1e-12);
+    EXPECT_NEAR(at5.force_n, 3, 1e-12);
+    EXPECT_NEAR(at15.cop_mm[0], 3, 1e-12);
+    EXPECT_NEAR(at15.cop_mm[1], 0, 1e-12);
+    EXPECT_NEAR(at15.spread_mm, 4, 1e-12);
+    EXPECT_NEAR(at15.dip_deg, 25, 1e-12);
+    for (const TraceFrame& fr : f) EXPECT_EQ(fr.contacts[1].force_n, fr.forces_n[1]);
+    EXPECT_EQ(at30.cop_mm, (std::array<double, 2>{4, 1}));  // held after the finger lifts
+    EXPECT_EQ(at30.force_n, 0);
+    // A finger no record gives a contact for: force only.
+    EXPECT_EQ(f[3].contacts[2].fields, kContactForce);
 }
