@@ -16,8 +16,10 @@ int cmd_trace(const Args& args) {
         "trace",
         "Renders an image sequence driven by a recorded force trace (docs/traces.md): CSV\n"
         "(time_s,thumb,index,middle,ring,pinky in newtons) or JSON Lines ({\"t\", \"forces\",\n"
-        "\"joints\"}, which may also pose the hand). The forces pass the paper's viscosity\n"
-        "filter (tau = 0.195 s) and are resampled at --fps; poses are slerped. Writes\n"
+        "\"contact\", \"joints\"}: CoP, spread and DIP per finger, and a pose of the hand).\n"
+        "The skin model is evaluated at every record's contact state and its coefficients\n"
+        "pass the viscosity filter (tau 0.195 s blanching, 0.67 s refill), then are\n"
+        "resampled at --fps with the forces; poses are slerped. Writes\n"
         "DIR/frame_0001.exr + .png ..., forces.png, coefficients.png, frames.csv, sheet.png\n"
         "and, once every frame is finished and ffmpeg is on PATH, trace.mp4. Finished frames\n"
         "are skipped, so a killed run resumes and machines can render disjoint --frames\n"
@@ -30,7 +32,8 @@ int cmd_trace(const Args& args) {
     p.require("--log");
     p.option("--fps", "FPS", "frames per second of the sequence (default 30)", &t.fps);
     p.option("--frames", "A-B", "render only frames A to B (inclusive, from 1)", &t.frames);
-    p.flag("--no-filter", "render the raw forces (no viscosity filter)", &no_filter);
+    p.flag("--no-filter", "render the model's coefficients unfiltered (no viscosity filter)",
+           &no_filter);
     p.flag("--dry-run", "print the frames and which are finished; render nothing", &t.dry_run);
     double max_frames = double(kDefaultMaxTraceFrames);
     p.option("--max-frames", "N", "refuse a sequence of more than N frames (default 100000)",

@@ -119,6 +119,11 @@ FrameSettings frame_settings(const Job& job, const SequenceFrame& f) {
                 frame << "; " << kFingerNames[i] << " spread " << float(c.spread_mm);
             if (c.has(kContactDip)) frame << "; " << kFingerNames[i] << " dip " << float(c.dip_deg);
         }
+    for (const auto& [dir, y] : f.skin_coefficients) {
+        frame << "; y";
+        for (const auto& finger : y)
+            for (float v : finger) frame << " " << v;
+    }
     frame << "; " << f.caption;
     s.frame = frame.str();
     return s;
@@ -318,6 +323,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
     };
     FingerForces scene_forces{};
     FingerContacts scene_contacts{};
+    std::map<std::string, FingerCoefficients> scene_coefficients;
     for (size_t k = 0; k < todo.size(); ++k) {
         const int n = todo[k];
         const SequenceFrame& f = frames[size_t(n - 1)];
@@ -336,6 +342,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
         } else {
             for (size_t i = 0; i < jf.contacts.size(); ++i) jf.contacts[i].force_n = f.forces_n[i];
         }
+        jf.skin_coefficients = f.skin_coefficients;
         const bool same_object = scene_object.has_value() == f.object.has_value() &&
                                  (!f.object || (scene_object->shape == f.object->shape &&
                                                 scene_object->pose == f.object->pose));
@@ -347,11 +354,14 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
             scene_object = f.object;
             scene_forces = f.forces_n;
             scene_contacts = jf.contacts;
+            scene_coefficients = jf.skin_coefficients;
             ++report.scene_builds;
-        } else if (scene_forces != f.forces_n || !same_contacts(scene_contacts, jf.contacts)) {
+        } else if (scene_forces != f.forces_n || !same_contacts(scene_contacts, jf.contacts) ||
+                   scene_coefficients != jf.skin_coefficients) {
             scene->materials = create_scene_materials(jf, asset, f.object.has_value());
             scene_forces = f.forces_n;
             scene_contacts = jf.contacts;
+            scene_coefficients = jf.skin_coefficients;
         }
         const CameraParams cam = f.camera ? f.camera(job_camera) : job_camera;
         scene->camera = Camera(cam, w, h);

@@ -15,6 +15,7 @@
 #pragma once
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,9 @@ struct SequenceFrame {
     /// Each finger's full contact state (a trace's CoP, spread and DIP; force_n = forces_n);
     /// none: the job's contact state at forces_n.
     std::optional<FingerContacts> contacts = std::nullopt;
+    /// Per skin model folder, the coefficients to render with (a trace's filtered PCA
+    /// coordinates, Job::skin_coefficients); empty: each skin evaluates its model.
+    std::map<std::string, FingerCoefficients> skin_coefficients = {};
 };
 
 /// What a frame was rendered with (its .json sidecar).

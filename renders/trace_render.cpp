@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/plot.h"
+#include "scenes/coefficient_filter.h"
 #include "scenes/finger_palette.h"
 #include "scenes/scene.h"
 #include "scenes/skin_resources.h"
@@ -50,18 +51,39 @@ std::string caption(const TraceFrame& f, const std::vector<size_t>& fingers) {
     return s;
 }
 
-std::string frames_csv(const std::vector<TraceFrame>& frames) {
+std::string frames_csv(const std::vector<TraceFrame>& frames,
+                       const std::vector<FingerModelCoefficients>& y, int components) {
     std::ostringstream s;
     s << "frame,time_s";
     for (const char* f : kFingerNames) s << "," << f;
+    if (!y.empty())
+        for (const char* f : kFingerNames)
+            for (int k = 0; k < components; ++k) s << "," << f << "_y" << k;
     s << "\n";
     s.precision(9);
-    for (const TraceFrame& f : frames) {
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const TraceFrame& f = frames[i];
         s << f.number << "," << f.time_s;
         for (double v : f.forces_n) s << "," << v;
+        if (!y.empty())
+            for (const auto& finger : y[i])
+                for (int k = 0; k < components; ++k) s << "," << finger[size_t(k)];
         s << "\n";
     }
     return s.str();
+}
+
+/// The skin model folders of the job's skin materials, each once.
+std::vector<std::string> skin_model_dirs(const Job& job) {
+    std::vector<std::string> out;
+    if (!job.materials) return out;
+    for (const std::string& key : job.materials->keys()) {
+        Params m = job.materials->child(key);
+        if (m.get_string("type", "") != "skin") continue;
+        std::string dir = m.get_path("model", "");
+        if (!dir.empty() && std::find(out.begin(), out.end(), dir) == out.end()) out.push_back(dir);
+    }
+    return out;
 }
 
 }  // namespace
@@ -71,7 +93,7 @@ PlotSpec trace_force_plot(const ForceTrace& trace, const std::vector<FingerForce
                           bool filter) {
     PlotSpec p;
     p.title = filter ? "Force per finger: raw and viscosity-filtered (tau 0.195 s)"
-                     : "Force per finger (filter off: raw)";
+                     : "Force per finger, as logged (the filter acts on the skin's coefficients)";
     p.x_label = "time (s); dashed: rendered frames";
     p.y_label = "force (N)";
     p.y_min = 0;
@@ -93,28 +115,70 @@ PlotSpec trace_force_plot(const ForceTrace& trace, const std::vector<FingerForce
     return p;
 }
 
-std::vector<PlotSpec> trace_coefficient_plot(const fitting::FingertipModel& model,
-                                             const std::vector<TraceFrame>& frames,
-                                             const std::vector<size_t>& fingers) {
+std::vector<PlotSpec> trace_coefficient_plot(int components, const std::vector<TraceFrame>& frames,
+                                             const std::vector<FingerModelCoefficients>& rendered,
+                                             const std::vector<FingerModelCoefficients>& unfiltered,
+                                             const std::vector<size_t>& fingers, bool filter) {
     std::vector<PlotSpec> panels;
-    for (int k = 0; k < model.components; ++k) {
+    for (int k = 0; k < components; ++k) {
         PlotSpec p;
-        p.title = "y" + std::to_string(k) + " (eigen-texture coefficient) per frame";
+        p.title = "y" + std::to_string(k) + " (eigen-texture coefficient) per frame" +
+                  (filter ? ": rendered (filtered, tau 0.195 s blanching, 0.67 s refill) and the "
+                            "model at the contact state (lighter)"
+                          : "");
         p.x_label = "time (s)";
         p.y_label = "y" + std::to_string(k);
         p.width = 1000;
         p.height = 300;
         for (size_t f : fingers) {
             PlotSeries s{kFingerNames[f], {}, {}, finger_colour(f), PlotSeries::Style::LinePoints};
-            for (const TraceFrame& fr : frames) {
-                s.x.push_back(fr.time_s);
-                s.y.push_back(model.coefficients(fr.contacts[f])[size_t(k)]);
+            PlotSeries t{
+                std::string(kFingerNames[f]) + " unfiltered", {}, {}, lighter(finger_colour(f))};
+            for (size_t i = 0; i < frames.size(); ++i) {
+                s.x.push_back(frames[i].time_s);
+                s.y.push_back(rendered[i][f][size_t(k)]);
+                t.x.push_back(frames[i].time_s);
+                t.y.push_back(unfiltered[i][f][size_t(k)]);
             }
+            if (filter) p.series.push_back(std::move(t));
             p.series.push_back(std::move(s));
         }
         panels.push_back(std::move(p));
     }
     return panels;
+}
+
+std::vector<FingerModelCoefficients> record_coefficients(const fitting::FingertipModel& model,
+                                                         const ForceTrace& trace, bool filter) {
+    std::vector<FingerContacts> contacts = record_contacts(trace);
+    std::vector<FingerModelCoefficients> targets(contacts.size());
+    std::vector<double> times;
+    for (size_t i = 0; i < contacts.size(); ++i) {
+        times.push_back(trace.records[i].time_s);
+        for (size_t f = 0; f < kFingers; ++f) {
+            auto y = model.coefficients(contacts[i][f]);
+            for (size_t k = 0; k < size_t(kComponents); ++k) targets[i][f][k] = y[k];
+        }
+    }
+    return filter ? filter_coefficients(targets, times) : targets;
+}
+
+FingerModelCoefficients frame_coefficients(const std::vector<FingerModelCoefficients>& per_record,
+                                           const TraceFrame& frame) {
+    const size_t a = frame.record, b = std::min(a + 1, per_record.size() - 1);
+    FingerModelCoefficients y = per_record[a];
+    if (frame.u == 0 || b == a) return y;
+    for (size_t f = 0; f < kFingers; ++f)
+        for (size_t k = 0; k < size_t(kComponents); ++k)
+            y[f][k] += frame.u * (per_record[b][f][k] - y[f][k]);
+    return y;
+}
+
+FingerCoefficients to_float(const FingerModelCoefficients& y) {
+    FingerCoefficients out{};
+    for (size_t f = 0; f < kFingers; ++f)
+        for (size_t k = 0; k < size_t(kComponents); ++k) out[f][k] = float(y[f][k]);
+    return out;
 }
 
 std::optional<CameraParams> trace_camera(const Job& job, const GltfAsset& asset,
@@ -155,17 +219,41 @@ TraceRenderResult render_trace(const Job& job, const TraceRenderOptions& o, std:
     GltfAsset asset = load_scene_asset(job);
     result.trace = read_trace(o.log_path, joint_names(asset));
     const ForceTrace& trace = result.trace;
-    std::vector<FingerForces> filtered = filter_forces(trace, o.filter);
+    // The forces are not filtered: the viscosity filter runs on the skin's coefficients.
+    const std::vector<FingerForces> forces = filter_forces(trace, false);
     Pose rest;
     for (const std::string& j : trace_joint_names(trace)) rest[j] = joint_rest_rotation(asset, j);
-    result.frames = sample_trace(trace, filtered, o.fps, rest, o.max_frames);
+    result.frames = sample_trace(trace, forces, o.fps, rest, o.max_frames);
     std::vector<size_t> fingers = pressed_fingers(trace);
 
+    // Per skin model: the coefficients at each record's contact state, filtered on the log's
+    // timeline, interpolated at each frame like the forces (once per finger per frame).
+    std::vector<std::string> model_dirs = skin_model_dirs(job);
+    std::vector<std::vector<FingerModelCoefficients>> per_model;
+    for (size_t m = 0; m < model_dirs.size(); ++m) {
+        auto model = job.skin_resources->model(model_dirs[m]);
+        std::vector<FingerModelCoefficients> rec = record_coefficients(*model, trace, o.filter);
+        std::vector<FingerModelCoefficients> at_frames;
+        for (const TraceFrame& f : result.frames) at_frames.push_back(frame_coefficients(rec, f));
+        if (m == 0) {
+            result.coefficients = at_frames;
+            std::vector<FingerModelCoefficients> raw =
+                o.filter ? record_coefficients(*model, trace, false) : rec;
+            for (const TraceFrame& f : result.frames)
+                result.unfiltered_coefficients.push_back(frame_coefficients(raw, f));
+            result.components = model->components;
+        }
+        per_model.push_back(std::move(at_frames));
+    }
+
     std::vector<SequenceFrame> seq;
-    for (const TraceFrame& f : result.frames) {
+    for (size_t i = 0; i < result.frames.size(); ++i) {
+        const TraceFrame& f = result.frames[i];
         SequenceFrame sf{f.number, f.forces_n, f.pose, std::nullopt, nullptr, caption(f, fingers)};
         if (trace.object && f.object_pose) sf.object = HeldObject{*trace.object, *f.object_pose};
         sf.contacts = f.contacts;
+        for (size_t m = 0; m < model_dirs.size(); ++m)
+            sf.skin_coefficients[model_dirs[m]] = to_float(per_model[m][i]);
         seq.push_back(std::move(sf));
     }
     if (auto cam = trace_camera(job, asset, result.frames, trace)) {
@@ -190,15 +278,16 @@ TraceRenderResult render_trace(const Job& job, const TraceRenderOptions& o, std:
 
     fs::create_directories(o.dir);
     write_plot((fs::path(o.dir) / "forces.png").string(),
-               trace_force_plot(trace, filtered, result.frames, fingers, o.filter));
-    if (auto model_dir = skin_model_dir(job)) {
-        auto model = job.skin_resources->model(*model_dir);
-        auto panels = trace_coefficient_plot(*model, result.frames, fingers);
+               trace_force_plot(trace, forces, result.frames, fingers, false));
+    if (!model_dirs.empty()) {
+        auto panels = trace_coefficient_plot(result.components, result.frames, result.coefficients,
+                                             result.unfiltered_coefficients, fingers, o.filter);
         if (!panels.empty()) write_figure((fs::path(o.dir) / "coefficients.png").string(), panels);
     } else {
         result.notes.push_back("no coefficients.png: the job has no skin material");
     }
-    write_text_file((fs::path(o.dir) / "frames.csv").string(), frames_csv(result.frames));
+    write_text_file((fs::path(o.dir) / "frames.csv").string(),
+                    frames_csv(result.frames, result.coefficients, result.components));
 
     result.sequence = render_sequence(job, asset, seq, so, log);
     if (!result.sequence.video_note.empty()) result.notes.push_back(result.sequence.video_note);

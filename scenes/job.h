@@ -3,6 +3,7 @@
 // Relative input paths resolve against the job file's folder; the output against the working
 // directory.
 #pragma once
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -54,6 +55,10 @@ struct Job {
     // {"force_n", "cop_mm", "spread_mm", "dip_deg"}, scenes/contact_json.h); force_n always
     // equals forces_n.
     FingerContacts contacts{};
+    // Per skin model folder (as the material's "model" resolves), coefficients to use instead
+    // of the model's at the contact state: a trace's filtered PCA coordinates for one frame.
+    // Empty for a job file (never parsed; renders/trace_render.h fills it per frame).
+    std::map<std::string, FingerCoefficients> skin_coefficients;
     std::string skin_mode_override;  // --mode from the command line, or empty
     std::shared_ptr<SkinResources> skin_resources = std::make_shared<SkinResources>();
 };

@@ -78,6 +78,11 @@ std::unique_ptr<Material> create_skin(const Params& p, const MaterialContext& ct
         throw std::logic_error("skin material created without its resources");
     auto model = ctx.skin->model(model_dir);
     auto tex = ctx.skin->textures(model_dir, *ctx.asset, resolution, stia, base);
+    if (ctx.coefficients) {
+        auto given = ctx.coefficients->find(model_dir);
+        if (given != ctx.coefficients->end())
+            return std::make_unique<SkinMaterial>(tex, given->second, sp);
+    }
     return std::make_unique<SkinMaterial>(
         tex, finger_coefficients(*model, ctx.forces, ctx.contacts), sp);
 }

@@ -6,7 +6,9 @@
 // When a material gives no albedo, it takes the glTF material's base colour factor and
 // texture; when it gives one, the texture is used only if "texture" asks for it.
 #pragma once
+#include <map>
 #include <memory>
+#include <string>
 
 #include "bsdf/material.h"
 #include "core/gltf.h"
@@ -25,6 +27,8 @@ struct MaterialContext {
     // Per finger the rest of the contact state (CoP, spread, DIP where given; the job's
     // "forces" contact form): the skin evaluates its model at (forces[f], contacts[f]).
     FingerContacts contacts{};
+    // Per skin model folder, coefficients given instead (Job::skin_coefficients); may be null.
+    const std::map<std::string, FingerCoefficients>* coefficients = nullptr;
     std::string mode_override;  // skin mode from the command line, or empty
 };
 

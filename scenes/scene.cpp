@@ -30,6 +30,7 @@ std::vector<std::unique_ptr<Material>> create_scene_materials(const Job& job,
     ctx.skin = job.skin_resources.get();
     ctx.forces = job.forces_n;
     ctx.contacts = job.contacts;
+    ctx.coefficients = &job.skin_coefficients;
     ctx.mode_override = job.skin_mode_override;
     auto make = [&](const std::string& name, const GltfMaterial* gm) {
         names.insert(name);

@@ -45,6 +45,35 @@ bool same_pose(const Pose& a, const Pose& b) {
     return true;
 }
 
+std::vector<FingerContacts> record_contacts(const ForceTrace& trace) {
+    const auto& rec = trace.records;
+    std::vector<FingerContacts> contact(rec.size());
+    for (size_t i = 0; i < rec.size(); ++i)
+        for (size_t f = 0; f < kFingers; ++f) {
+            contact[i][f].force_n = rec[i].forces_n[f];
+            contact[i][f].fields = kContactForce;
+        }
+    for (size_t f = 0; f < kFingers; ++f) {
+        // A field held from the last record that gave it (before the first, that first one's).
+        auto hold = [&](ContactField field, auto copy) {
+            const TraceRecord* last = nullptr;
+            for (const TraceRecord& r : rec)
+                if (r.contacts[f].has(field) && !last) last = &r;
+            for (size_t i = 0; i < rec.size(); ++i) {
+                if (rec[i].contacts[f].has(field)) last = &rec[i];
+                if (!last) continue;
+                copy(last->contacts[f], contact[i][f]);
+                contact[i][f].fields |= field;
+            }
+        };
+        hold(kContactCop, [](const ContactState& a, ContactState& b) { b.cop_mm = a.cop_mm; });
+        hold(kContactSpread,
+             [](const ContactState& a, ContactState& b) { b.spread_mm = a.spread_mm; });
+        hold(kContactDip, [](const ContactState& a, ContactState& b) { b.dip_deg = a.dip_deg; });
+    }
+    return contact;
+}
+
 std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
                                      const std::vector<FingerForces>& filtered, double fps,
                                      const Pose& rest, long max_frames) {
@@ -77,25 +106,7 @@ std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
             object[i] = last;
         }
     }
-    // Each finger's contact fields at every record, held the same way.
-    std::vector<FingerContacts> contact(rec.size());
-    for (size_t f = 0; f < kFingers; ++f) {
-        auto hold = [&](ContactField field, auto copy) {
-            const TraceRecord* last = nullptr;
-            for (const TraceRecord& r : rec)
-                if (r.contacts[f].has(field) && !last) last = &r;
-            for (size_t i = 0; i < rec.size(); ++i) {
-                if (rec[i].contacts[f].has(field)) last = &rec[i];
-                if (!last) continue;
-                copy(last->contacts[f], contact[i][f]);
-                contact[i][f].fields |= field;
-            }
-        };
-        hold(kContactCop, [](const ContactState& a, ContactState& b) { b.cop_mm = a.cop_mm; });
-        hold(kContactSpread,
-             [](const ContactState& a, ContactState& b) { b.spread_mm = a.spread_mm; });
-        hold(kContactDip, [](const ContactState& a, ContactState& b) { b.dip_deg = a.dip_deg; });
-    }
+    const std::vector<FingerContacts> contact = record_contacts(trace);
     const int count = trace_frame_count(trace, fps, max_frames);
     const double t0 = rec.front().time_s;
     std::vector<TraceFrame> frames(size_t(std::max(count, 0)));
@@ -109,6 +120,8 @@ std::vector<TraceFrame> sample_trace(const ForceTrace& trace,
         double u = 0;
         if (b != a)
             u = std::clamp((f.time_s - rec[a].time_s) / (rec[b].time_s - rec[a].time_s), 0.0, 1.0);
+        f.record = a;
+        f.u = u;
         auto lerp = [u](double x, double y) { return u == 0 || x == y ? x : x + u * (y - x); };
         for (size_t i = 0; i < 5; ++i) {
             f.forces_n[i] = filtered[a][i] + u * (filtered[b][i] - filtered[a][i]);

@@ -27,6 +27,10 @@ struct TraceFrame {
     Pose pose;                              // every joint the trace names; empty if it names none
     std::optional<ObjectPose> object_pose;  // the held object (lerp + slerp), held like a joint
     FingerContacts contacts{};              // force_n = forces_n; CoP, spread, DIP from the log
+    // Where the frame lies on the log's timeline: between records `record` and record + 1 (the
+    // last record itself at the end) at fraction u in [0, 1], for any per-record quantity.
+    size_t record = 0;
+    double u = 0;
 };
 
 /// Frames one sequence may have unless the user allows more (`--max-frames`): 100000 is
@@ -38,6 +42,10 @@ constexpr long kDefaultMaxTraceFrames = 100000;
 /// frame count, when it exceeds `max_frames` (at most INT_MAX).
 int trace_frame_count(const ForceTrace& trace, double fps,
                       long max_frames = kDefaultMaxTraceFrames);
+
+/// Each record's contact state per finger: the record's force, and CoP, spread and DIP held
+/// field by field as the frames hold them (see above).
+std::vector<FingerContacts> record_contacts(const ForceTrace& trace);
 
 /// All frames. `filtered` is filter_forces(trace, ...) (one entry per record); `rest` holds
 /// the rest rotation of each joint the trace names (joint_rest_rotation), identity if absent.

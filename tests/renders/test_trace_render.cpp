@@ -17,6 +17,7 @@
 #include "core/skinning.h"
 #include "renders/trace_render.h"
 #include "renders/turntable.h"
+#include "scenes/coefficient_filter.h"
 #include "scenes/finger_palette.h"
 #include "scenes/scene.h"
 #include "scenes/viscosity_filter.h"
@@ -165,9 +166,14 @@ TEST(TraceRender, ForceRampWhitensTheIndexTip) {
     o.fps = 2;  // frames at 0 and 0.5 s
     TraceRenderResult r = render_trace(job, o, out);
     ASSERT_EQ(r.frames.size(), 2u);
-    // The filter over the records at 0.05 and 0.5 s (sample and hold of each record).
-    EXPECT_NEAR(r.frames[1].forces_n[1], 12.0 * (1 - viscosity_beta(0.05) * viscosity_beta(0.45)),
-                1e-9);
+    // The forces are the log's; the filter acts on the coefficients, over the records at 0.05
+    // and 0.5 s (sample and hold of each record): a step up, blanching's time constant.
+    EXPECT_EQ(r.frames[1].forces_n[1], 12.0);
+    auto model = job.skin_resources->model(*skin_model_dir(job));
+    auto target = model->coefficients(12.0);
+    for (size_t k = 0; k < 4; ++k)
+        EXPECT_NEAR(r.coefficients[1][1][k], target[k] * (1 - std::exp(-0.5 / kTauBlanchS)),
+                    1e-6 * std::abs(target[k]) + 1e-12);
     auto dq_sum = [&](int n) {
         Image img = frame(dir, n);
         int dq = -1;
@@ -413,12 +419,18 @@ TEST(TracePlots, FingersUseTheSharedPalette) {
     auto dir = skin_model_dir(job);
     ASSERT_TRUE(dir.has_value());
     auto model = job.skin_resources->model(*dir);
-    std::vector<PlotSpec> panels = trace_coefficient_plot(*model, frames, {1, 3});
+    std::vector<FingerModelCoefficients> y(frames.size()), raw(frames.size());
+    std::vector<PlotSpec> panels =
+        trace_coefficient_plot(model->components, frames, y, raw, {1, 3}, true);
     ASSERT_EQ(int(panels.size()), model->components);
     for (const PlotSpec& panel : panels) {
-        ASSERT_EQ(panel.series.size(), 2u);
-        EXPECT_EQ(panel.series[0].color, finger_colour(1));
-        EXPECT_EQ(panel.series[1].color, finger_colour(3));
+        ASSERT_EQ(panel.series.size(), 4u);  // per finger: unfiltered (lighter), rendered
+        EXPECT_EQ(panel.series[1].color, finger_colour(1));
+        EXPECT_EQ(panel.series[3].color, finger_colour(3));
+        Rgb c = finger_colour(1);
+        EXPECT_TRUE(panel.series[0].color.x >= c.x && panel.series[0].color.y >= c.y &&
+                    panel.series[0].color.z >= c.z);
+        EXPECT_NE(panel.series[0].color, c);
     }
     // Distinct fingers, distinct colours.
     for (size_t a = 0; a < 5; ++a)
@@ -514,4 +526,59 @@ TEST(TraceRender, LoggedContactStateReachesTheSkin) {
     TraceRenderResult again = render_trace(job, o, out);
     EXPECT_EQ(again.sequence.stale, (std::vector<int>{1, 2}));
     EXPECT_EQ(abs_dq_sum(frame(dir / "plus", 1)), dq_minus);
+}
+
+// Issue 14: the viscosity filter runs on the PCA coordinates, blanching and refill apart. A
+// 100 Hz log steps the index to 8 N at 0+ and back to 0 N after 1 s: the frames' coefficients
+// (frames.csv) are the analytic exponentials, y*(8 N) (1 - exp(-t / tau_blanch)) up and then
+// y(1 s) exp(-(t - 1 s) / tau_refill) down, and what was rendered follows them: the dq layer of
+// every frame (the same first hits, the model linear in y) is that frame's share of the dq at
+// 1 s. A filter on the force, or one time constant for both, gives other curves.
+TEST(TraceRender, RenderedCoefficientsFollowTheAsymmetricFilter) {
+    Job job = tiny_job();
+    job.render.width = job.render.height = 48;
+    job.render.spp = 1;
+    fs::path dir = scratch("asymmetric");
+    std::ostringstream csv;
+    csv << "time_s,index\n";
+    for (int i = 0; i <= 250; ++i) csv << i / 100.0 << "," << (i >= 1 && i <= 100 ? 8 : 0) << "\n";
+    fs::path log = write_file(dir.parent_path() / "asymmetric.csv", csv.str());
+    std::ostringstream out;
+    TraceRenderOptions o = options(log, dir, "");
+    o.fps = 10;
+    TraceRenderResult r = render_trace(job, o, out);
+    ASSERT_EQ(r.frames.size(), 26u);
+    auto model = job.skin_resources->model(*skin_model_dir(job));
+    auto target = model->coefficients(8.0);
+    auto expected = [&](double t, size_t k) {
+        const double up = 1 - std::exp(-std::min(t, 1.0) / kTauBlanchS);
+        return t <= 1.0 + 1e-9 ? target[k] * up
+                               : target[k] * up * std::exp(-(t - 1.0) / kTauRefillS);
+    };
+    for (size_t i = 0; i < r.frames.size(); ++i) {
+        const double t = r.frames[i].time_s;
+        EXPECT_EQ(r.frames[i].forces_n[1], t > 0 && t <= 1.0 + 1e-9 ? 8.0 : 0.0) << t;
+        for (size_t k = 0; k < 4; ++k) {
+            EXPECT_NEAR(r.coefficients[i][1][k], expected(t, k), 1e-6 * std::abs(target[k]))
+                << "t " << t << " y" << k;
+            EXPECT_EQ(r.coefficients[i][0][k], 0.0);  // the thumb is not pressed
+        }
+        EXPECT_EQ(r.unfiltered_coefficients[i][1][0], t > 0 && t <= 1.0 + 1e-9 ? target[0] : 0.0f);
+    }
+    // Refill is slower than blanching: half a second after the release the nail is still
+    // 47 % whitened (one time constant of 0.195 s would leave 8 %).
+    EXPECT_NEAR(r.coefficients[15][1][0] / r.coefficients[10][1][0], std::exp(-0.5 / kTauRefillS),
+                1e-6);
+    // frames.csv carries the rendered coefficients.
+    std::ifstream in(dir / "frames.csv");
+    std::string header, first;
+    std::getline(in, header);
+    EXPECT_NE(header.find(",index_y0,"), std::string::npos) << header;
+    // The renders follow the coefficients: dq of frame i = its share of frame 11's (t = 1 s).
+    const double at_release = abs_dq_sum(frame(dir, 11));
+    ASSERT_GT(at_release, 0.0);
+    for (int n : {2, 4, 8, 13, 16, 21, 26}) {
+        const double share = r.coefficients[size_t(n - 1)][1][0] / r.coefficients[10][1][0];
+        EXPECT_NEAR(abs_dq_sum(frame(dir, n)) / at_release, share, 1e-4) << "frame " << n;
+    }
 }
