@@ -250,7 +250,7 @@ TEST(CliOutputs, DefaultOutputIsNamedAfterTheJobInTheWorkingDirectoryAndReplacin
 TEST(CliJobs, TheSampleJobsRunAndTheBuiltInJobIsScenesJobsDefault) {
     fs::path d = fresh_dir("jobs");
     const std::string jobs = std::string(BLANCH_SOURCE_DIR) + "/scenes/jobs/";
-    for (const std::string name : {"default", "diffuse", "subsurface"}) {
+    for (const std::string name : {"default", "diffuse", "subsurface", "grasp", "grasp_side"}) {
         CliResult r = run_blanch_in(
             d, "render -q --res 10x8 --spp 1 " + jobs + name + ".json -o " + name + ".exr");
         ASSERT_EQ(r.code, 0) << name << ": " << r.err;
