@@ -7,8 +7,8 @@
 #   ./build.sh setup    only install missing Debian packages
 #   ./build.sh build    set up + build
 #   ./build.sh sanitize set up + build an ASan + UBSan tree in build-san/ and run every test there
-#   ./build.sh fuzz [S] set up (with clang-14) + build the libFuzzer targets in build-fuzz/ and
-#                       run each for S seconds (default 60)
+#   ./build.sh fuzz [S] [NAME...]  set up (with clang-14) + build the libFuzzer targets in
+#                       build-fuzz/ and run each (or the NAMEd ones) for S seconds (default 60)
 # Idempotent: when everything is installed and built, each step is a no-op.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -71,18 +71,25 @@ sanitize() {
 # build-fuzz/logs/<name>.log. Exits 1 if any target found something.
 fuzz() {
   local seconds="${1:-60}"
+  local only=("${@:2}")
   PACKAGES+=("${FUZZ_PACKAGES[@]}")
   setup
   if [ ! -f build-fuzz/build.ninja ]; then
     local flags="-O1 -g1 -fsanitize=fuzzer-no-link,address,undefined"
     flags+=" -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+    local launcher=()
+    command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
     cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_COMPILER=clang++-14 \
       -DCMAKE_CXX_FLAGS_FUZZ="$flags -DNDEBUG" \
-      -DCMAKE_EXE_LINKER_FLAGS_FUZZ="-fsanitize=address,undefined" -DBLANCH_FUZZ=ON
+      -DCMAKE_EXE_LINKER_FLAGS_FUZZ="-fsanitize=address,undefined" -DBLANCH_FUZZ=ON "${launcher[@]}"
   fi
   local targets=() t
+  for n in "${only[@]}"; do
+    [ -f "tests/fuzz/fuzz_$n.cpp" ] || { echo "build.sh: no fuzz target '$n' (tests/fuzz/fuzz_$n.cpp)" >&2; return 2; }
+  done
   for f in tests/fuzz/fuzz_*.cpp; do
     t=$(basename "$f" .cpp)
+    if ((${#only[@]})) && [[ ! " ${only[*]} " == *" ${t#fuzz_} "* ]]; then continue; fi
     grep -q "^build $t:" build-fuzz/build.ninja && targets+=("$t")
   done
   cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]}"

@@ -14,7 +14,7 @@
 // (cosine-weighted) illumination. The van de Hulst / Kulla-Conty one is the default: against the
 // exact half-space albedo (Chandrasekhar's H-function) and the walk's own slab test it is within
 // 0.2 % for every A, whereas Chiang's falls 3.3 % short at A = 0.9
-// (tests/bsdf/test_random_walk.cpp). It also keeps the job's `mfp_mm` literally a mean free path
+// (tests/renders/test_random_walk.cpp). It also keeps the job's `mfp_mm` literally a mean free path
 // (σt = 1/mfp); Chiang's d is a profile width that shrinks the mean free path by s ∈ [1.03, 4.14].
 #pragma once
 #include <algorithm>

@@ -68,7 +68,8 @@ BxDF SkinMaterial::bxdf(const SurfaceHit& hit) const {
     // same coat, calibrated the same way so that only the hemoglobin model differs.
     Rgb inner = inner_albedo(a);
     if (p_.mode == SkinMode::Subsurface)
-        return SubsurfaceEntryBxDF{inner, p_.roughness, p_.ior, p_.mfp_mm};
+        return SubsurfaceEntryBxDF{inner, p_.roughness, p_.ior, p_.mfp_mm,
+                                   p_.calibration == SkinCalibration::Photo};
     return CoatedDiffuseBxDF{inner, p_.roughness, p_.ior};
 }
 

@@ -5,7 +5,7 @@
 // Modes:
 //   naive       the base texture only (the paper's baseline in Figure 11);
 //   shader      the Figure 10 albedo on the diffuse base under a rough dielectric coat;
-//   subsurface  the same albedo drives a random walk under the coat (bsdf/random_walk.h),
+//   subsurface  the same albedo drives a random walk under the coat (renders/random_walk.h),
 //               with σs, σt from the albedo and the mean free path (bsdf/albedo_inversion.h).
 // Calibration: the Figure 10 albedo is what the capture's camera saw of the whole skin, coat
 // included, so by default ("calibration": "photo") the inner albedo under the coat (and the

@@ -4,7 +4,7 @@
 //    reflects (GGX, visible-normal sampling, as in bsdf/coated_diffuse.h) with probability
 //    F(cos θo); otherwise the light enters the skin with weight 1 along a cosine-distributed
 //    direction below the surface (wi.z < 0), where the integrator starts a random walk
-//    (bsdf/random_walk.h). Diffuse entry matches the boundary condition the albedo inversion
+//    (renders/random_walk.h). Diffuse entry matches the boundary condition the albedo inversion
 //    was fitted for.
 //  * SubsurfaceExitBxDF where the walk reaches the surface again: the light leaves through the
 //    coat with f = (1 − F(cos θi)) cos θi / (π η² (1 − ρ F_dr,int)).
@@ -35,6 +35,10 @@ struct SubsurfaceEntryBxDF {
     float roughness = 0.45f;
     float eta = 1.4f;
     Rgb mfp_mm{1.0f};  // the medium's mean free path per channel, millimetres
+    // The albedo is a photographed colour calibrated for a semi-infinite skin: the integrator
+    // lowers the walk's albedo on thin parts so that they do not count their translucency
+    // twice (bsdf/slab_calibration.h). False: the albedo is the walk's as given.
+    bool thin_part_calibration = false;
 
     /// Only the coat reflects at the entry point; light below the surface is not reflected.
     Rgb eval(Vec3 wo, Vec3 wi) const {

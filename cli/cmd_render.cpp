@@ -81,6 +81,8 @@ int cmd_render(const Args& args) {
         std::cerr << ", " << r.stats.threads << " threads, " << timing;
         if (r.stats.invalid_samples)
             std::cerr << ", " << r.stats.invalid_samples << " non-finite samples dropped";
+        if (r.stats.refused_rays)
+            std::cerr << ", " << r.stats.refused_rays << " non-finite rays refused";
         std::cerr << "\n";
         for (const std::string& f : rendered.written) std::cerr << "  wrote " << f << "\n";
     }

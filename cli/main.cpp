@@ -1,5 +1,6 @@
 // The `blanch` command: dispatches to a subcommand and turns exceptions into exit codes
 // (DESIGN: 0 ok, 2 usage error or bad input, 1 other failures). The only place that exits.
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -72,6 +73,12 @@ int main(int argc, char** argv) {
             return 2;
         } catch (const blanch::UsageError& e) {
             std::cerr << "blanch " << name << ": error: " << e.what() << "\n";
+            return 2;
+        } catch (const std::filesystem::filesystem_error& e) {
+            // A path the OS refused (too long, a parent that is a file, no permission): the
+            // user's input, named, with the OS's reason, not the library's text.
+            std::cerr << "blanch: error: " << e.path1().string() << ": " << e.code().message()
+                      << "\n";
             return 2;
         } catch (const std::exception& e) {
             std::cerr << "blanch: error: " << e.what() << "\n";

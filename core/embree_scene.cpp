@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/frame.h"
 #include "core/hash.h"
 
 namespace blanch {
@@ -75,9 +76,9 @@ void EmbreeScene::set_thread_flags() {
 // keeps it branch-free on the hot path.
 static inline bool embree_accepts(const Ray& r) {
     constexpr float kLarge = 1.844e18f;
-    auto ok = [](float v) { return std::abs(v) <= kLarge; };
-    return ok(r.o.x) & ok(r.o.y) & ok(r.o.z) & ok(r.d.x) & ok(r.d.y) & ok(r.d.z) &
-           !std::isnan(r.tmin) & !std::isnan(r.tmax);
+    auto ok = [](float v) { return int(std::abs(v) <= kLarge); };
+    return (ok(r.o.x) & ok(r.o.y) & ok(r.o.z) & ok(r.d.x) & ok(r.d.y) & ok(r.d.z) &
+            int(!std::isnan(r.tmin)) & int(!std::isnan(r.tmax))) != 0;
 }
 
 bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
@@ -155,6 +156,49 @@ void EmbreeScene::compute_faces() {
                     SurfaceHit hit;
                     if (!intersect(Ray{offset_ray_origin(centroid, d, d), d}, &hit)) continue;
                     (side == 0 ? faces_[t].depth_behind : faces_[t].depth_in_front) = hit.t;
+                }
+            }
+        });
+}
+
+void EmbreeScene::compute_slab_thickness() {
+    const size_t n = faces_.size();
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
+            set_thread_flags();
+            for (size_t t = r.begin(); t != r.end(); ++t) {
+                const uint32_t* v = &mesh_.indices[3 * t];
+                Vec3 centroid =
+                    (mesh_.positions[v[0]] + mesh_.positions[v[1]] + mesh_.positions[v[2]]) / 3.0f;
+                for (int side = 0; side < 2; ++side) {
+                    Vec3 d = side == 0 ? -faces_[t].normal : faces_[t].normal;
+                    // E_cos[ℓ] = ∫ ℓ(μ) 2μ dμ, with μ stratified uniformly in [0, 1] (not
+                    // cosine-distributed, whose grazing tail a few rays would miss: ℓ 2μ is
+                    // smooth, and exactly 2d on a slab) and the azimuth stratified, turned per
+                    // triangle by a hash so neighbours do not share a pattern. Deterministic
+                    // whatever the thread count. A ray that finds nothing (an open mesh) is
+                    // left out.
+                    constexpr int kAzimuth = 4, kPolar = 3;
+                    Frame frame = Frame::from_normal(d);
+                    float turn = float(mix_bits(uint64_t(t) * 2 + uint64_t(side)) >> 40) * 0x1p-24f;
+                    double sum = 0;
+                    int found = 0;
+                    for (int i = 0; i < kAzimuth; ++i)
+                        for (int j = 0; j < kPolar; ++j) {
+                            float phi = 2 * kPi * (float(i) + turn) / kAzimuth;
+                            float mu = (float(j) + 0.5f) / kPolar;
+                            float sin_theta = std::sqrt(1 - mu * mu);
+                            Vec3 w = frame.to_world(
+                                Vec3(sin_theta * std::cos(phi), sin_theta * std::sin(phi), mu));
+                            SurfaceHit h;
+                            if (!intersect(Ray{offset_ray_origin(centroid, d, w), w}, &h)) continue;
+                            sum += double(h.t) * mu;
+                            ++found;
+                        }
+                    // Half of E_cos[ℓ] ≈ mean of ℓ μ: d on a slab, Cauchy's 2V/S on a body.
+                    if (found)
+                        (side == 0 ? faces_[t].slab_behind : faces_[t].slab_in_front) =
+                            float(sum / found);
                 }
             }
         });

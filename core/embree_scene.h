@@ -46,6 +46,22 @@ class EmbreeScene {
         const Face& f = faces_[prim];
         return dot(f.normal, outward) >= 0 ? f.depth_behind : f.depth_in_front;
     }
+    /// The thickness of the flat slab whose light paths are as long as the local body's: half
+    /// the mean chord from triangle `prim`'s centroid over cosine-distributed directions into
+    /// the side away from `outward` (12 rays per side, by compute_slab_thickness(); 0 before). By
+    /// Cauchy's formula (and its diffusive form, Blanco and Fournier 2003) the mean chord under
+    /// uniform diffuse incidence is 4V/S, which is 2d for a slab of thickness d and 2r for a long
+    /// cylinder of radius r: this is d on a slab and about r, not the diameter, on a finger. 0
+    /// where no chord was found. The walk's thin-part calibration (bsdf/slab_calibration.h) reads
+    /// it.
+    float slab_thickness(uint32_t prim, Vec3 outward) const {
+        if (prim >= faces_.size()) return 0;
+        const Face& f = faces_[prim];
+        return dot(f.normal, outward) >= 0 ? f.slab_behind : f.slab_in_front;
+    }
+    /// Fills slab_thickness() for every triangle: 24 rays each, so only scenes with a
+    /// subsurface material ask for it (scenes/scene.cpp).
+    void compute_slab_thickness();
     /// Unit normal of triangle `prim` from its winding (counter-clockwise: toward the viewer).
     Vec3 winding_normal(uint32_t prim) const { return faces_[prim].normal; }
     /// True if every edge shared by two triangles (vertices welded by position, so UV seams
@@ -63,11 +79,12 @@ class EmbreeScene {
     void fill_hit(uint32_t prim, float u, float v, float t, SurfaceHit* hit) const;
     void compute_faces();
     TriangleMesh mesh_;
-    // Per triangle, one cache line for the walk's entry: winding normal and the depths of
-    // the mesh behind it and in front of it.
+    // Per triangle, one cache line for the walk's entry: winding normal, the depths of the
+    // mesh behind it and in front of it, and the equivalent slab thicknesses on each side.
     struct Face {
         Vec3 normal;
         float depth_behind = 0, depth_in_front = 0;
+        float slab_behind = 0, slab_in_front = 0;
     };
     std::vector<Face> faces_;
     bool consistently_wound_ = true;

@@ -18,6 +18,7 @@
 #include "core/color.h"
 #include "core/error.h"
 #include "core/image_input.h"
+#include "core/path_checks.h"
 #include "core/png_reader.h"
 
 namespace blanch {
@@ -35,7 +36,7 @@ bool is_png_file(const std::string& path) {
 }  // namespace
 
 std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
-    if (!std::filesystem::exists(path)) throw InputError(path, "no such file");
+    if (!path_exists(path)) throw InputError(path, "no such file");
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw InputError(path, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/contact_state.h"
 #include "core/error.h"
+#include "core/path_checks.h"
 #include "fitting/csv.h"
 #include "fitting/pressure.h"
 
@@ -101,7 +102,7 @@ static std::vector<Example> read_forces_csv(const std::string& dir, const std::s
         e.force_file = csv;
         e.force_line = l.number;
         if (e.image_name.empty()) throw InputError(csv, l.number, "empty image name");
-        if (!fs::is_regular_file(e.image_path))
+        if (!is_regular_file_path(e.image_path))
             throw InputError(csv, l.number,
                              "image '" + e.image_name + "' does not exist in " + dir);
         e.force_n = parse_force(l.fields[col_force], csv, l.number);
@@ -141,7 +142,7 @@ static std::vector<Example> read_pressure_folder(const std::string& dir, const s
         e.image_name = name;
         e.image_path = (fs::path(dir) / name).string();
         e.force_file = (fs::path(pdir) / (fs::path(name).stem().string() + ".csv")).string();
-        if (!fs::is_regular_file(e.force_file))
+        if (!is_regular_file_path(e.force_file))
             throw InputError(e.image_path,
                              "no pressure grid for this image (expected " + e.force_file + ")");
         ContactForce f = force_from_pressure(read_pressure_csv(e.force_file));
@@ -162,9 +163,9 @@ ExampleSet read_example_set(const std::string& dir, ForceSource source) {
     set.dir = dir;
     const std::string csv = (fs::path(dir) / "forces.csv").string();
     const std::string pdir = (fs::path(dir) / "pressure").string();
-    bool use_csv = source == ForceSource::Csv || (source == ForceSource::Auto && fs::exists(csv));
+    bool use_csv = source == ForceSource::Csv || (source == ForceSource::Auto && path_exists(csv));
     if (use_csv) {
-        if (!fs::exists(csv)) throw InputError(csv, "no such file");
+        if (!path_exists(csv)) throw InputError(csv, "no such file");
         set.examples = read_forces_csv(dir, csv);
         set.force_source = csv;
     } else {
@@ -206,7 +207,7 @@ ExampleSet read_example_set(const std::string& dir, ForceSource source) {
                              " (" + ref.image_name + "), the reference image must be at most " +
                              format_force(kMaxReferenceForceN));
     const std::string mask = (fs::path(dir) / "mask.png").string();
-    if (fs::exists(mask)) set.mask_path = mask;
+    if (path_exists(mask)) set.mask_path = mask;
     return set;
 }
 

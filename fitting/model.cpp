@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/path_checks.h"
 #include "fitting/photo.h"
 
 namespace fs = std::filesystem;
@@ -340,7 +341,7 @@ void save_model(const FingertipModel& m, const std::string& dir) {
 
 FingertipModel load_model(const std::string& dir) {
     const std::string path = (fs::path(dir) / "model.json").string();
-    if (!fs::exists(path)) throw InputError(path, "no such file (is " + dir + " a model folder?)");
+    if (!path_exists(path)) throw InputError(path, "no such file (is " + dir + " a model folder?)");
     FingertipModel m;
     json j;
     try {

@@ -5,10 +5,11 @@
 #include <limits>
 
 #include "bsdf/albedo_inversion.h"
-#include "bsdf/random_walk.h"
+#include "bsdf/slab_calibration.h"
 #include "core/frame.h"
 #include "core/hash.h"
 #include "core/sampling.h"
+#include "renders/random_walk.h"
 
 namespace blanch {
 
@@ -161,8 +162,13 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             if (!entry) break;
             Pcg32 rng(sampler.get_seed());
             WalkEntry we{hit.p, hit.ng, wi_world, hit.prim};
+            Rgb walk_albedo = entry->albedo;
+            if (entry->thin_part_calibration)
+                walk_albedo = slab_calibrated_albedo(
+                    walk_albedo, entry->mfp_mm, scene_.geometry->slab_thickness(hit.prim, hit.ng),
+                    settings_.albedo_inversion);
             SubsurfaceCoefficients medium =
-                coefficients_from_albedo(entry->albedo, entry->mfp_mm, settings_.albedo_inversion);
+                coefficients_from_albedo(walk_albedo, entry->mfp_mm, settings_.albedo_inversion);
             auto exit = random_walk(*scene_.geometry, we, medium.sigma_s, medium.sigma_t, rng,
                                     settings_.walk);
             if (!exit) break;

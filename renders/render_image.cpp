@@ -129,6 +129,7 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     int threads = opt.threads > 0 ? opt.threads : int(tbb::info::default_concurrency());
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
     RenderResult result;
+    const uint64_t refused_before = scene.geometry->refused_rays();
     result.stats.threads =
         int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
     result.stats.width = rs.width;
@@ -301,6 +302,7 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     result.stats.samples = samples;
     result.stats.rays = rays;
     result.stats.invalid_samples = invalid;
+    result.stats.refused_rays = scene.geometry->refused_rays() - refused_before;
     return result;
 }
 

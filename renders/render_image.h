@@ -45,6 +45,7 @@ struct RenderStats {
     uint64_t samples = 0;
     uint64_t rays = 0;
     uint64_t invalid_samples = 0;  // NaN/Inf radiance dropped
+    uint64_t refused_rays = 0;     // non-finite rays Embree was never given (EmbreeScene guard)
     int threads = 0;
     int rounds = 0;
     bool stopped_early = false;  // by the time limit or a cancel, before every sample was taken

@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "bsdf/albedo_inversion.h"
-#include "bsdf/random_walk.h"
 #include "core/cpu_time.h"
 #include "core/frame.h"
 #include "core/hash.h"
 #include "core/sampling.h"
 #include "core/standard_error.h"
+#include "renders/random_walk.h"
 
 namespace blanch {
 

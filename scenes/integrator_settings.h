@@ -4,8 +4,8 @@
 // unknown key is an error with the file and line.
 #pragma once
 #include "bsdf/albedo_inversion.h"
-#include "bsdf/random_walk.h"
 #include "scenes/params.h"
+#include "scenes/walk_settings.h"
 
 namespace blanch {
 

@@ -98,6 +98,11 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
     }
     scene.geometry = std::make_unique<EmbreeScene>(std::move(mesh));
     scene.materials = create_scene_materials(job, asset, object.has_value());
+    for (const auto& m : scene.materials)
+        if (m && m->has_subsurface()) {
+            scene.geometry->compute_slab_thickness();  // the walk's thin-part calibration
+            break;
+        }
 
     Vec3 lo = scene.geometry->bounds_min(), hi = scene.geometry->bounds_max();
     scene.center = (lo + hi) * 0.5f;

@@ -232,8 +232,13 @@ TEST(AdaptiveCli, TimeLimitAndInterruptWriteTheSamplesTaken) {
         EXPECT_GE(at(t, samples, p), 16.0f);
         EXPECT_LT(at(t, samples, p), 1048576.0f);
     }
-    std::string cmd = "timeout --preserve-status -s INT 2 " + std::string(BLANCH_BINARY) +
-                      " render -q" + job + "-o " + (d / "i.exr").string() + " 2>/dev/null";
+    // SIGINT once the first round's output is on disk (a fixed delay raced the scene set-up on a
+    // loaded machine): the render then stops after the tiles in flight and rewrites it.
+    const std::string out = (d / "i.exr").string();
+    std::string cmd = "sh -c '" + std::string(BLANCH_BINARY) + " render -q" + job +
+                      "--time-limit 1000 -o " + out + " 2>/dev/null & pid=$!; n=0; " +
+                      "while [ ! -f " + out + " ] && [ $n -lt 1200 ]; do sleep 0.05; n=$((n+1)); " +
+                      "done; kill -INT $pid; wait $pid'";
     int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 130);

@@ -3,6 +3,7 @@
 // anything is allocated; each exits 2 within a second of CPU.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "support/cli_run.h"
@@ -34,4 +35,34 @@ TEST(BadCli, HugeSynthSizeIsRefusedBeforeAllocating) {
         EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0)) << size;
     }
     EXPECT_FALSE(fs::exists(dir + "/forces.csv"));
+}
+
+// A path the OS refuses (an output folder under a regular file, an image name longer than a
+// file name may be) is the user's input: exit 2 naming it, no std::filesystem text. The image
+// name case was found by fuzzing forces.csv (tests/fuzz/regressions/forces_csv/).
+TEST(BadCli, PathsTheOsRefusesAreNamedAndExitTwo) {
+    const fs::path dir = blanch::testing::scratch_dir("bad_cli_paths");
+    const fs::path file = dir / "a_file";
+    {
+        std::FILE* f = std::fopen(file.c_str(), "w");
+        ASSERT_TRUE(f);
+        std::fclose(f);
+    }
+    auto r = blanch::testing::run_blanch("synth -o " + (file / "set").string() + " --size 16x16");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("a_file"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("filesystem"), std::string::npos) << r.err;
+
+    const fs::path set = dir / "set";
+    fs::create_directories(set);
+    {
+        std::FILE* f = std::fopen((set / "forces.csv").c_str(), "w");
+        ASSERT_TRUE(f);
+        std::fprintf(f, "image,force_n\n%s.png,1.0\n", std::string(5000, 'x').c_str());
+        std::fclose(f);
+    }
+    r = blanch::testing::run_blanch("fit " + set.string() + " -o " + (dir / "model").string());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("forces.csv:2"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("filesystem"), std::string::npos) << r.err;
 }

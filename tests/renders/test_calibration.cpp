@@ -110,7 +110,7 @@ TEST(Calibration, SubsurfaceAndShaderModesAgreeOnAThickSlab) {
 // The acceptance measure on the default skin job: no lights, a uniform environment of
 // radiance 1, and the median over interior back-of-hand pixels (covered, all eight neighbours
 // covered, facing the camera) of beauty / the `shader` AOV (the model's apparent colour) must
-// lie in 0.95-1.03 per channel (but the subsurface red, see below). Before calibration it was
+// lie in 0.95-1.03 per channel, in both modes. Before calibration it was
 // 0.76 / 0.67 / 0.65.
 namespace {
 
@@ -131,6 +131,7 @@ Rgb furnace_median_ratio(const std::string& mode, int spp, const std::string& ca
     o.quiet = true;
     RenderResult r = render_image(scene, job.render, o);
     EXPECT_EQ(r.stats.invalid_samples, 0u);
+    EXPECT_EQ(r.stats.refused_rays, 0u);
     const Image& f = r.film;
     Vec3 view = normalize(job.camera->at - job.camera->from);
     std::vector<float> ratios[3];
@@ -168,13 +169,11 @@ TEST(Calibration, DefaultSkinJobInAFurnaceLooksItsPhotographedColour) {
         EXPECT_LT(shader[c], 1.03f) << "shader channel " << c;
         EXPECT_GT(sss[c], 0.95f) << "subsurface channel " << c;
     }
-    // Green and blue (mean free paths 0.35 and 0.2 mm) stay near the surface: the window.
-    for (int c = 1; c < 3; ++c) EXPECT_LT(sss[c], 1.03f) << "subsurface channel " << c;
-    // Red (1 mm) crosses the hand: in a furnace, light entering the palm and the fingers' sides
-    // leaves through the back, on top of the semi-infinite reflectance the calibration matches
-    // (which the thick-slab test above shows it does within 1 %). Measured 1.04; more than 6 %
-    // would mean the walk or its exit adds energy.
-    EXPECT_LT(sss[0], 1.06f) << "subsurface red";
+    // The window in every channel, the subsurface red included. Red (1 mm) crosses the
+    // hand: uncalibrated for thickness, light entering the palm and the fingers' sides left
+    // through the back on top of the semi-infinite reflectance, and the red read 1.04. The walk
+    // now lowers its albedo on thin parts (bsdf/slab_calibration.h): without that it fails here.
+    for (int c = 0; c < 3; ++c) EXPECT_LT(sss[c], 1.03f) << "subsurface channel " << c;
     // "calibration": "none" is the behaviour before: clearly dark (0.75 0.66 0.64).
     Rgb none = furnace_median_ratio("shader", 8, "none");
     for (int c = 0; c < 3; ++c) EXPECT_LT(none[c], 0.9f) << "uncalibrated channel " << c;

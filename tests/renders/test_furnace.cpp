@@ -44,6 +44,7 @@ TEST(Furnace, WhiteLambertSphereReturnsEnvironmentRadiance) {
     RenderResult r = render_image(s, settings(32, 256, 64), quiet());
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean_covered(r.film, c), env[c], 0.01 * env[c]);
     EXPECT_EQ(r.stats.invalid_samples, 0u);
+    EXPECT_EQ(r.stats.refused_rays, 0u);
 }
 
 // A convex grey Lambert sphere sees only the environment: radiance = albedo x environment.
@@ -170,6 +171,7 @@ TEST(Furnace, OpenSphereFurnaceNeedsManyBounces) {
         std::printf("  max depth %3d: %.4f (expected %.4f)\n", depth, got, expected);
         EXPECT_NEAR(got, expected, (depth == 256 ? 0.01 : 0.03) * expected) << "depth " << depth;
         EXPECT_EQ(r.stats.invalid_samples, 0u);
+        EXPECT_EQ(r.stats.refused_rays, 0u);
     }
 }
 

@@ -117,6 +117,7 @@ PixelStats render_stats(LightStrategy strategy, int seeds, int spp, uint32_t see
         o.strategy = strategy;
         RenderResult r = render_image(s, rs, o);
         EXPECT_EQ(r.stats.invalid_samples, 0u);
+        EXPECT_EQ(r.stats.refused_rays, 0u);
         for (size_t p = 0; p < size_t(kRes) * kRes; ++p)
             for (int c = 0; c < 3; ++c) {
                 double v = r.film.pixels[p * r.film.channels + c];

@@ -293,6 +293,7 @@ TEST(Skin, ThinBacklitSheetGlowsOnlyInSubsurfaceMode) {
         for (size_t px = 0; px < 256; ++px) sum += r.film.pixels[px * r.film.channels + 0];
         front[mode] = sum / 256;
         EXPECT_EQ(r.stats.invalid_samples, 0u);
+        EXPECT_EQ(r.stats.refused_rays, 0u);
     }
     EXPECT_LT(front[0], 1e-6);  // shader: opaque, no light reaches the front
     EXPECT_GT(front[1], 0.05);  // subsurface: red light through 2 mm of skin

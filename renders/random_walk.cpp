@@ -1,4 +1,4 @@
-// Random-walk subsurface transport (see bsdf/random_walk.h). Estimator per flight, for channel
+// Random-walk subsurface transport (see renders/random_walk.h). Estimator per flight, for channel
 // probabilities p_c chosen before the flight and the strategies' densities q_c:
 //   scatter at t:  weight *= σs · Tr(t) / Σ_c p_c q_c(t)
 //   reach surface: weight *= Tr(s)      / Σ_c p_c Q_c(s)
@@ -13,7 +13,7 @@
 // one-sample balance heuristic over strategies and channels: unbiased for every channel with
 // positive throughput. The guided walk drifts toward the surface, so it leaves in far fewer
 // flights; the isotropic phase function and its pdf cancel.
-#include "bsdf/random_walk.h"
+#include "renders/random_walk.h"
 
 #include <algorithm>
 #include <cmath>

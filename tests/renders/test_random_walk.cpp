@@ -1,4 +1,4 @@
-// Random-walk subsurface transport (bsdf/random_walk.h) and the albedo inversion
+// Random-walk subsurface transport (renders/random_walk.h) and the albedo inversion
 // (bsdf/albedo_inversion.h), checked on boxes against exact half-space transport theory:
 // Chandrasekhar's H-function gives the albedo of an index-matched semi-infinite isotropic
 // medium for any single-scattering albedo, under collimated or diffuse light.
@@ -11,13 +11,16 @@
 
 #include "bsdf/albedo_inversion.h"
 #include "bsdf/coated_diffuse.h"
-#include "bsdf/random_walk.h"
 #include "bsdf/subsurface_lobes.h"
 #include "core/frame.h"
 #include "core/sampling.h"
 #include "core/standard_error.h"
+#include "renders/random_walk.h"
+#include "support/analog_slab.h"
 
 using namespace blanch;
+using blanch::testing::analog_slab;
+using blanch::testing::SlabReference;
 
 namespace {
 
@@ -583,42 +586,6 @@ TEST(RandomWalk, DeterministicAndBounceCapCounted) {
 
 // ---- independent references ----------------------------------------------------------------
 
-namespace {
-
-// Brute-force reference for an index-matched, laterally infinite, homogeneous isotropic slab
-// of optical thickness tau = σt h and single-scattering albedo a, lit diffusely from above:
-// analog Monte Carlo in the depth coordinate alone (no mesh, no guiding, no MIS, no
-// roulette: free flights −ln(u)/σt, scatter with probability a, absorb otherwise).
-// Returns the reflected and transmitted fractions and their standard errors.
-struct SlabReference {
-    double R, T, sd_R, sd_T;
-};
-SlabReference analog_slab(double tau, double a, int n, uint64_t seed) {
-    Pcg32 rng(seed);
-    int reflected = 0, transmitted = 0;
-    for (int i = 0; i < n; ++i) {
-        double z = 0;                                           // optical depth below the top face
-        double mu = std::sqrt(1.0 - double(rng.next_float()));  // cosine-weighted, downward
-        for (;;) {
-            z += mu * -std::log(1.0 - double(rng.next_float()));
-            if (z <= 0) {
-                ++reflected;
-                break;
-            }
-            if (z >= tau) {
-                ++transmitted;
-                break;
-            }
-            if (double(rng.next_float()) >= a) break;  // absorbed
-            mu = 2 * double(rng.next_float()) - 1;     // isotropic: μ uniform on [−1, 1]
-        }
-    }
-    double R = double(reflected) / n, T = double(transmitted) / n;
-    return {R, T, std::sqrt(R * (1 - R) / n), std::sqrt(T * (1 - T) / n)};
-}
-
-}  // namespace
-
 // A 1.5 mm slab with a different albedo per channel (optical thickness 1.5, 4.3 and 7.5 in
 // R, G, B), its top face 10 m from the origin, against the analog reference above: reflectance
 // and transmittance per channel within four standard errors. There the ray offset eps is
@@ -626,7 +593,7 @@ SlabReference analog_slab(double tau, double a, int n, uint64_t seed) {
 // reflects too little. This test found such a bias in the walk as it was (first flight
 // corrected, scattering points in the entry layer and near exits pushed eps deep): blue R
 // 3.8 % low at 10 m (0.385 against 0.4016; 1.5 % at 7.6 m, 10.6 % at 30 m), now fixed in
-// bsdf/random_walk.cpp (the skin layer).
+// renders/random_walk.cpp (the skin layer).
 // Catches: that bias and the older first-flight one; channel mix-ups in the spectral MIS (σt
 // of one channel with the probability of another); a guided or roulette step that is not
 // unbiased.

@@ -6,6 +6,9 @@
 // (and toward the far side of thin parts), combined with classical sampling by one-sample MIS,
 // and low-throughput walks end by Russian roulette: unbiased, and about a third of the flights.
 //
+// It lives in renders/ because it traces rays: it is light transport, not a BxDF (as pbrt-v4
+// keeps its BSSRDF probe in the integrator and Mitsuba in volpath; docs/architecture.md).
+//
 // The walk is index-matched: it knows nothing of the coat. The caller refracts in (picks
 // dir_inside) and applies the exit lobe at the returned point.
 #pragma once
@@ -15,6 +18,7 @@
 #include "core/embree_scene.h"
 #include "core/hash.h"
 #include "core/vec.h"
+#include "scenes/walk_settings.h"
 
 namespace blanch {
 
@@ -51,21 +55,6 @@ struct WalkEntry {
     /// mesh's winding seen from the medium, which tells exits from re-entries after a leak.
     uint32_t prim = kNoPrim;
     static constexpr uint32_t kNoPrim = ~0u;
-};
-
-/// The walk's tuning, from the job's "integrator" block (scenes/integrator_settings.h).
-struct WalkSettings {
-    // Scattering events before the walk gives up (counted; the lost walks bias the result low).
-    // 256 kept a pale red (inner albedo 0.95 at 1 mm, a blanched nail bed once the colour is
-    // calibrated) 2.9 % dark on a thick slab; 1024 is within 1 % (tests/renders/
-    // test_calibration.cpp).
-    int max_bounces = 1024;
-    // Probability that a scattering event samples a guided strategy. Cycles uses 0.5 for an
-    // isotropic phase; 0.75 cut flights per walk by another quarter at no variance cost in the
-    // slab tests; 0.9 cuts another 10 % on the default hand, 9.5 → 8.6, for +4 % standard error
-    // in red and −3 % in green and blue (`blanch bench --mode subsurface --walks 1000`).
-    float guided_fraction = 0.9f;
-    float roulette_below = 0.05f;  // throughput below which Russian roulette starts
 };
 
 /// Walks from entry.p along entry.dir_inside. sigma_s, sigma_t per metre per channel. A surface

@@ -1,0 +1,81 @@
+// Thickness-aware calibration of the random walk's albedo (docs/rendering.md, "Calibrated
+// skin", "Thin parts").
+//
+// bsdf/coat_calibration.h picks the inner albedo ρ that a *semi-infinite* skin must have to
+// reflect the photographed colour. The capture's light box lit real fingers from all sides, so
+// the photographed colour of a thin part already holds the light that crossed it from the far
+// side. A random walk through a finger of thickness d lit all round returns R(d) + T(d), more
+// than the semi-infinite ρ, and the walk would count that translucency twice (+4 % red in a
+// white furnace on the default hand, where the red diffusion length is several millimetres).
+//
+// The correction models a finger locally as a slab of the entry's thickness (EmbreeScene::
+// thickness) lit by uniform diffuse light on both sides, with Kubelka–Munk's closed form:
+//
+//   a = (1 + R∞²) / (2 R∞),  b = (1 − R∞²) / (2 R∞),
+//   R + T = (sinh x + b) / (a sinh x + b cosh x),      x = σ_tr d,
+//
+// which tends to R∞ for a thick slab and to 1 for a vanishing one. KM's decay rate b S is set
+// to the diffusion theory's effective attenuation σ_tr = √(3 σa σt) of the walk's own medium
+// (isotropic phase), so the slab is as many diffusion lengths thick as the walk sees it. The
+// walk's albedo ρ' ≤ ρ is then the one whose slab returns ρ: R_slab+T_slab(ρ', d) = ρ, solved
+// per channel by bisection (monotonic in ρ'). Thick parts (x > 20) are unchanged, so the
+// thick-slab equivalence of the shader and subsurface modes holds exactly.
+#pragma once
+#include <cmath>
+
+#include "bsdf/albedo_inversion.h"
+#include "core/color.h"
+
+namespace blanch {
+
+/// Kubelka–Munk R + T of a slab lit by uniform diffuse light on both sides, for the
+/// semi-infinite reflectance r_inf and x = σ_tr · thickness.
+inline double km_slab_reflectance_plus_transmittance(double r_inf, double x) {
+    if (!(r_inf > 0)) return 0.0;
+    if (r_inf >= 1) return 1.0;  // no absorption: everything that enters leaves
+    if (x > 20) return r_inf;    // e^-20: beyond float precision
+    if (!(x > 0)) return 1.0;
+    double a = (1 + r_inf * r_inf) / (2 * r_inf);
+    double b = (1 - r_inf * r_inf) / (2 * r_inf);
+    double sh = std::sinh(x), ch = std::cosh(x);
+    return (sh + b) / (a * sh + b * ch);
+}
+
+/// The walk's effective attenuation σ_tr = √(3 σa σt) per metre, for diffuse albedo rho and
+/// mean free path mfp_mm (the medium the integrator builds with the same inversion).
+inline double walk_effective_attenuation(float rho, float mfp_mm, AlbedoInversion inversion) {
+    SubsurfaceCoefficients c = coefficients_from_albedo(Rgb(rho), Rgb(mfp_mm), inversion);
+    double st = c.sigma_t[0], sa = std::max(0.0, double(c.sigma_t[0]) - double(c.sigma_s[0]));
+    return std::sqrt(3.0 * sa * st);
+}
+
+/// The walk albedo that makes a slab of thickness_m, lit on both sides, return `rho` (the
+/// semi-infinite calibrated albedo); rho itself where the slab is thick or thickness unknown.
+inline float slab_calibrated_albedo(float rho, float mfp_mm, float thickness_m,
+                                    AlbedoInversion inversion) {
+    if (!(rho > 0) || !(rho < 1) || !(thickness_m > 0) || !std::isfinite(thickness_m)) return rho;
+    if (walk_effective_attenuation(rho, mfp_mm, inversion) * thickness_m > 20) return rho;
+    // R+T(ρ') increases with ρ' (a brighter medium returns more) and is ≥ ρ' , so the root lies
+    // in [0, ρ].
+    double lo = 0, hi = rho;
+    for (int i = 0; i < 24; ++i) {
+        double mid = 0.5 * (lo + hi);
+        double x = walk_effective_attenuation(float(mid), mfp_mm, inversion) * thickness_m;
+        if (km_slab_reflectance_plus_transmittance(mid, x) > rho)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return float(0.5 * (lo + hi));
+}
+
+/// Per channel.
+inline Rgb slab_calibrated_albedo(Rgb rho, Rgb mfp_mm, float thickness_m,
+                                  AlbedoInversion inversion) {
+    Rgb out;
+    for (int i = 0; i < 3; ++i)
+        out[i] = slab_calibrated_albedo(rho[i], mfp_mm[i], thickness_m, inversion);
+    return out;
+}
+
+}  // namespace blanch

@@ -1,0 +1,23 @@
+// The random walk's tuning (renders/random_walk.h), a plain value parsed from the job's
+// "integrator" block with the rest of the integrator's settings (scenes/integrator_settings.h).
+// It sits in scenes/ so that the job layer need not include the transport code above it.
+#pragma once
+
+namespace blanch {
+
+/// The walk's tuning, from the job's "integrator" block (scenes/integrator_settings.h).
+struct WalkSettings {
+    // Scattering events before the walk gives up (counted; the lost walks bias the result low).
+    // 256 kept a pale red (inner albedo 0.95 at 1 mm, a blanched nail bed once the colour is
+    // calibrated) 2.9 % dark on a thick slab; 1024 is within 1 % (tests/renders/
+    // test_calibration.cpp).
+    int max_bounces = 1024;
+    // Probability that a scattering event samples a guided strategy. Cycles uses 0.5 for an
+    // isotropic phase; 0.75 cut flights per walk by another quarter at no variance cost in the
+    // slab tests; 0.9 cuts another 10 % on the default hand, 9.5 → 8.6, for +4 % standard error
+    // in red and −3 % in green and blue (`blanch bench --mode subsurface --walks 1000`).
+    float guided_fraction = 0.9f;
+    float roulette_below = 0.05f;  // throughput below which Russian roulette starts
+};
+
+}  // namespace blanch
