@@ -62,24 +62,34 @@ inline float extinction_scale_chiang(float A) {
     return 1.9f - A + 3.5f * (A - 0.8f) * (A - 0.8f);
 }
 
+/// One channel's σs and σt per metre from its diffuse albedo and mean free path (mm).
+struct ChannelCoefficients {
+    float sigma_s, sigma_t;
+};
+inline ChannelCoefficients channel_coefficients_from_albedo(
+    float albedo, float mfp_mm, AlbedoInversion inversion = AlbedoInversion::DEon) {
+    // A zero or negative mean free path would give an infinite extinction: clamp it to a
+    // micrometre, far below anything a skin job asks for.
+    float mfp_m = std::max(mfp_mm, 1e-3f) * 1e-3f;
+    float alpha, sigma_t;
+    if (inversion == AlbedoInversion::Chiang2016) {
+        alpha = single_scattering_albedo_chiang(albedo);
+        sigma_t = 1.0f / (mfp_m * extinction_scale_chiang(albedo));
+    } else {
+        alpha = single_scattering_albedo_deon(albedo);
+        sigma_t = 1.0f / mfp_m;
+    }
+    return {alpha * sigma_t, sigma_t};
+}
+
 /// σs and σt per metre from the diffuse albedo and the mean free path in millimetres.
 inline SubsurfaceCoefficients coefficients_from_albedo(
     Rgb albedo, Rgb mfp_mm, AlbedoInversion inversion = AlbedoInversion::DEon) {
     SubsurfaceCoefficients c;
     for (int i = 0; i < 3; ++i) {
-        // A zero or negative mean free path would give an infinite extinction: clamp it to a
-        // micrometre, far below anything a skin job asks for.
-        float mfp_m = std::max(mfp_mm[i], 1e-3f) * 1e-3f;
-        float alpha, sigma_t;
-        if (inversion == AlbedoInversion::Chiang2016) {
-            alpha = single_scattering_albedo_chiang(albedo[i]);
-            sigma_t = 1.0f / (mfp_m * extinction_scale_chiang(albedo[i]));
-        } else {
-            alpha = single_scattering_albedo_deon(albedo[i]);
-            sigma_t = 1.0f / mfp_m;
-        }
-        c.sigma_t[i] = sigma_t;
-        c.sigma_s[i] = alpha * sigma_t;
+        ChannelCoefficients k = channel_coefficients_from_albedo(albedo[i], mfp_mm[i], inversion);
+        c.sigma_s[i] = k.sigma_s;
+        c.sigma_t[i] = k.sigma_t;
     }
     return c;
 }
