@@ -1,15 +1,22 @@
 // `blanch render [JOB]`: render a job (or the built-in default) to an image chosen by the
 // output's extension (renders/render_output.h): EXR with AOVs + PNG preview, PNG, TIFF, JPEG
 // or HDR. --time-limit renders progressive rounds and rewrites the output after each; SIGINT
-// and SIGTERM stop the render after the tiles in flight and write what was done.
+// and SIGTERM stop the render at the packets in flight and write what was done (exit 130 /
+// 143). --checkpoint saves the render's state every --checkpoint-interval seconds and when it
+// stops early; the same command run again resumes from it (renders/render_checkpoint.h) and
+// the image is bit-identical to an uninterrupted render's; a checkpoint of another job is
+// refused.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/render_setup.h"
+#include "cli/version.h"
 #include "core/error.h"
+#include "renders/render_checkpoint.h"
 #include "renders/render_image.h"
 
 namespace blanch::cli {
@@ -17,7 +24,9 @@ namespace blanch::cli {
 namespace {
 // The one piece of global state: a signal handler can reach nothing else.
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) {
+std::atomic<int> g_signal{0};
+extern "C" void on_interrupt(int sig) {
+    g_signal = sig;
     g_interrupted = true;
     // A second signal ends the process the ordinary way.
     std::signal(SIGINT, SIG_DFL);
@@ -29,6 +38,8 @@ int cmd_render(const Args& args) {
     JobOverrides o;
     ImageOutputArgs out;
     double time_limit_s = 0;
+    std::string checkpoint;
+    double checkpoint_interval_s = 60;
     ArgParser p(
         "render",
         "Renders a job file (docs/job-format.md; samples in the data folder's jobs/, scenes/jobs/\n"
@@ -44,21 +55,59 @@ int cmd_render(const Args& args) {
              "rewriting the output after every round; the EXR's samples layer says how many "
              "each pixel took",
              &time_limit_s);
+    p.option("--checkpoint", "FILE",
+             "save the render's state to FILE every --checkpoint-interval seconds and when it "
+             "stops early (SIGINT, SIGTERM, --time-limit); if FILE exists, resume from it: the "
+             "image is bit-identical to an uninterrupted render's. A checkpoint written for a "
+             "different job or settings is refused (exit 2); FILE is removed when the render "
+             "completes",
+             &checkpoint);
+    p.option("--checkpoint-interval", "S", "seconds between checkpoints (default 60)",
+             &checkpoint_interval_s);
     if (!p.parse(args)) return 0;
     if (!(time_limit_s >= 0 && time_limit_s <= 1e7))
         throw UsageError("--time-limit must be in [0, 1e7] seconds");
+    if (!(checkpoint_interval_s >= 0.1 && checkpoint_interval_s <= 1e7))
+        throw UsageError("--checkpoint-interval must be in [0.1, 1e7] seconds");
+    // From here on a signal stops the render (at once if it comes while the job loads).
+    g_interrupted = false;
+    g_signal = 0;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
     Job job = load_job_with_overrides(o);
-    prepare_output("render", job, out.settings, o.quiet);  // before rendering
     RenderOptions ro = render_options(o);
+    CheckpointKey key;
+    RenderState resumed;
+    if (!checkpoint.empty()) {
+        check_checkpoint_path(checkpoint);
+        key = checkpoint_key(job, ro.strategy);
+        key.emplace_back("version", version_text());
+        std::string forces;
+        for (const std::string& f : o.forces) forces += (forces.empty() ? "" : " ") + f;
+        key.emplace_back("force_overrides", forces.empty() ? "none" : forces);
+        std::error_code ec;
+        if (std::filesystem::exists(checkpoint, ec)) {
+            resumed = read_checkpoint(checkpoint, key, job.render);
+            ro.resume = &resumed;
+            if (!o.quiet) {
+                uint64_t taken = 0;
+                for (const PixelSums& s : resumed.sums) taken += s.n;
+                char line[160];
+                std::snprintf(line, sizeof line, " (%.1f of %d spp taken)",
+                              double(taken) / double(resumed.sums.size()), job.render.spp);
+                std::cerr << "blanch render: resuming from " << checkpoint << line << "\n";
+            }
+        }
+        ro.checkpoint_interval_s = checkpoint_interval_s;
+        ro.on_checkpoint = [&](const RenderState& st) { write_checkpoint(checkpoint, key, st); };
+    }
+    prepare_output("render", job, out.settings, o.quiet);  // before rendering
     ro.time_limit_s = time_limit_s;
     ro.cancel = &g_interrupted;
     if (time_limit_s > 0)
         ro.on_round = [&](const Image& film, int) {
             write_render_output(job.output, film, out.settings);
         };
-    g_interrupted = false;
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
     RenderedJob rendered = render_and_write(job, ro, out.settings);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
@@ -86,9 +135,19 @@ int cmd_render(const Args& args) {
         std::cerr << "\n";
         for (const std::string& f : rendered.written) std::cerr << "  wrote " << f << "\n";
     }
+    if (!checkpoint.empty()) {
+        if (r.stats.stopped_early) {
+            std::cerr << "blanch render: saved " << checkpoint
+                      << "; run the same command again to go on\n";
+        } else {
+            std::error_code ec;
+            std::filesystem::remove(checkpoint, ec);
+            if (!o.quiet) std::cerr << "  removed " << checkpoint << " (the render is complete)\n";
+        }
+    }
     if (g_interrupted) {
         std::cerr << "blanch render: interrupted; the output holds the samples taken\n";
-        return 130;
+        return g_signal == SIGTERM ? 128 + SIGTERM : 128 + SIGINT;
     }
     return 0;
 }

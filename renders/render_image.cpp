@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -77,14 +78,6 @@ double RenderStats::mean_spp() const {
 
 namespace {
 
-/// A pixel's sums over the samples it has taken, in sample-index order.
-struct PixelSums {
-    Rgb L{0, 0, 0}, L_even{0, 0, 0}, albedo{0, 0, 0}, shader{0, 0, 0};
-    Vec3 normal{0, 0, 0};
-    float depth = 0, alpha = 0, dq = 0, finger = -1, id = 0;
-    uint32_t n = 0;
-};
-
 void write_pixel(const PixelSums& p, float* px) {
     float inv = p.n > 0 ? 1.0f / float(p.n) : 0.0f;
     Rgb c = p.L * inv;
@@ -139,11 +132,23 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     film.channel_names.assign(kChannels, kChannels + kNumChannels);
 
     const bool adaptive = rs.noise_threshold > 0;
-    const bool progressive = adaptive || opt.time_limit_s > 0 || bool(opt.on_round);
+    const bool checkpointing = bool(opt.on_checkpoint);
+    const bool progressive =
+        adaptive || opt.time_limit_s > 0 || bool(opt.on_round) || checkpointing || opt.resume;
     const std::vector<int> ends = round_ends(rs.spp, progressive, rs.min_spp);
     const size_t n_pixels = size_t(rs.width) * size_t(rs.height);
-    std::vector<PixelSums> sums(n_pixels);
-    std::vector<uint8_t> active(n_pixels, 1);
+    RenderState st;
+    if (opt.resume) {
+        check_render_state(*opt.resume, rs);
+        st = std::move(*opt.resume);
+    } else {
+        st.width = rs.width;
+        st.height = rs.height;
+        st.sums.assign(n_pixels, PixelSums{});
+        st.active.assign(n_pixels, 1);
+    }
+    std::vector<PixelSums>& sums = st.sums;
+    std::vector<uint8_t>& active = st.active;
     std::vector<float> error(adaptive ? n_pixels : 0);
 
     int tiles_x = (rs.width + kTile - 1) / kTile, tiles_y = (rs.height + kTile - 1) / kTile;
@@ -151,100 +156,133 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     PathIntegrator integrator(scene, rs.max_depth, opt.strategy, rs.integrator);
     GaussianFilter filter;
     Progress progress(opt.label, uint64_t(n_pixels) * uint64_t(rs.spp), "samples", opt.quiet);
-    std::atomic<uint64_t> rays{0}, invalid{0};
-    std::atomic<bool> stopped{false};
+    // What a resumed render has done already: each pixel's samples, and those adaptive
+    // sampling skipped.
+    if (opt.resume) {
+        uint64_t done = 0;
+        for (size_t i = 0; i < n_pixels; ++i) done += active[i] ? sums[i].n : uint64_t(rs.spp);
+        progress.advance(done, 0);
+    }
+    std::atomic<uint64_t> rays{st.rays}, invalid{st.invalid_samples};
+    std::atomic<bool> stopped{false}, pause{false};
     std::atomic<uint64_t> round_samples{0};
     double cpu0 = process_cpu_seconds();
-    float floor = 0;
+    float& floor = st.floor;
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point last_checkpoint = Clock::now();
+    const auto checkpoint_interval = std::chrono::duration<double>(opt.checkpoint_interval_s);
+    auto hand_over = [&] {
+        st.rays = rays;
+        st.invalid_samples = invalid;
+        opt.on_checkpoint(st);
+        last_checkpoint = Clock::now();
+    };
 
-    int begin = 0;
-    for (size_t round = 0; round < ends.size(); ++round) {
+    for (size_t round = size_t(st.round); round < ends.size(); ++round) {
+        st.round = int(round);
         const int end = ends[round];
         round_samples = 0;
-        tbb::parallel_for(
-            tbb::blocked_range<int>(0, n_tiles, 1), [&](const tbb::blocked_range<int>& range) {
-                EmbreeScene::set_thread_flags();
-                Sampler sampler(uint32_t(rs.spp), rs.seed);
-                for (int tile = range.begin(); tile != range.end(); ++tile) {
-                    // The first round always completes (an image with holes helps no one); a
-                    // cancel stops anywhere, at a tile.
-                    if ((opt.cancel && opt.cancel->load()) ||
-                        (round > 0 && opt.time_limit_s > 0 &&
-                         progress.elapsed_s() >= opt.time_limit_s)) {
-                        stopped = true;
-                        continue;
-                    }
-                    int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-                    int x1 = std::min(x0 + kTile, rs.width), y1 = std::min(y0 + kTile, rs.height);
-                    uint64_t tile_rays = 0, tile_invalid = 0, tile_samples = 0;
-                    for (int y = y0; y < y1; ++y)
-                        for (int x = x0; x < x1; ++x) {
-                            const size_t pi = size_t(y) * rs.width + x;
-                            if (!active[pi]) continue;
-                            PixelSums& p = sums[pi];
-                            // Camera rays of 16 samples at a time go to Embree as one coherent
-                            // packet; each path then continues on its own from its first hit.
-                            int taken = end;
-                            for (int s0 = begin; s0 < end; s0 += kPacket) {
-                                if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) {
-                                    taken = s0;  // the pixel keeps the packets it finished
-                                    stopped = true;
-                                    break;
-                                }
-                                int n = std::min(kPacket, end - s0);
-                                Ray rays_[kPacket];
-                                SurfaceHit hits[kPacket];
-                                bool found[kPacket];
-                                uint32_t resume_dim = 0;
-                                for (int k = 0; k < n; ++k) {
-                                    sampler.start_pixel_sample(uint32_t(x), uint32_t(y),
-                                                               uint32_t(s0 + k));
-                                    Vec2 offset = filter.sample(sampler.get_2d());
-                                    Vec2 lens = scene.camera.has_lens() ? sampler.get_2d()
-                                                                        : Vec2(0.5f, 0.5f);
-                                    rays_[k] =
-                                        scene.camera.generate_ray(Vec2(float(x) + 0.5f + offset.x,
-                                                                       float(y) + 0.5f + offset.y),
-                                                                  lens);
-                                    resume_dim = sampler.dimension();
-                                }
-                                scene.geometry->intersect16(rays_, n, hits, found);
-                                for (int k = 0; k < n; ++k) {
-                                    int s = s0 + k;
-                                    sampler.start_pixel_sample(uint32_t(x), uint32_t(y),
-                                                               uint32_t(s), resume_dim);
-                                    PathSample ps = integrator.li(
-                                        rays_[k], sampler, found[k] ? &hits[k] : nullptr, true);
-                                    tile_rays += ps.rays;
-                                    if (!is_finite(ps.L)) {
-                                        ++tile_invalid;
-                                        continue;
-                                    }
-                                    p.L += ps.L;
-                                    if ((s & 1) == 0) p.L_even += ps.L;
-                                    if (s == 0) {
-                                        p.finger = ps.hit ? ps.aovs.finger : -1.0f;
-                                        p.id = float(ps.object_id);
-                                    }
-                                    if (ps.hit) {
-                                        p.alpha += 1;
-                                        p.albedo += ps.aovs.albedo;
-                                        p.shader += ps.aovs.shader_albedo;
-                                        p.dq += ps.aovs.dq;
-                                        p.normal += ps.normal;
-                                        p.depth += ps.depth;
-                                    }
-                                }
-                            }
-                            p.n = uint32_t(taken);
-                            tile_samples += uint64_t(taken - begin);
+        // Passes over the round: more than one when a checkpoint pauses it; each pixel goes on
+        // from the samples it has.
+        for (;;) {
+            pause = false;
+            tbb::parallel_for(
+                tbb::blocked_range<int>(0, n_tiles, 1), [&](const tbb::blocked_range<int>& range) {
+                    EmbreeScene::set_thread_flags();
+                    Sampler sampler(uint32_t(rs.spp), rs.seed);
+                    for (int tile = range.begin(); tile != range.end(); ++tile) {
+                        // The first round always completes (an image with holes helps no one); a
+                        // cancel stops anywhere, at a tile.
+                        if ((opt.cancel && opt.cancel->load()) ||
+                            (round > 0 && opt.time_limit_s > 0 &&
+                             progress.elapsed_s() >= opt.time_limit_s)) {
+                            stopped = true;
+                            continue;
                         }
-                    rays += tile_rays;
-                    invalid += tile_invalid;
-                    round_samples += tile_samples;
-                    progress.advance(tile_samples, tile_samples);
-                }
-            });
+                        int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+                        int x1 = std::min(x0 + kTile, rs.width),
+                            y1 = std::min(y0 + kTile, rs.height);
+                        uint64_t tile_rays = 0, tile_invalid = 0, tile_samples = 0;
+                        for (int y = y0; y < y1; ++y)
+                            for (int x = x0; x < x1; ++x) {
+                                const size_t pi = size_t(y) * rs.width + x;
+                                PixelSums& p = sums[pi];
+                                const int start = int(p.n);
+                                if (!active[pi] || start >= end) continue;
+                                // Camera rays of 16 samples at a time go to Embree as one coherent
+                                // packet; each path then continues on its own from its first hit.
+                                int taken = end;
+                                for (int s0 = start; s0 < end; s0 += kPacket) {
+                                    if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) {
+                                        taken = s0;  // the pixel keeps the packets it finished
+                                        stopped = true;
+                                        break;
+                                    }
+                                    if (pause.load(std::memory_order_relaxed)) {
+                                        taken = s0;  // a checkpoint: the next pass goes on here
+                                        break;
+                                    }
+                                    int n = std::min(kPacket, end - s0);
+                                    Ray rays_[kPacket];
+                                    SurfaceHit hits[kPacket];
+                                    bool found[kPacket];
+                                    uint32_t resume_dim = 0;
+                                    for (int k = 0; k < n; ++k) {
+                                        sampler.start_pixel_sample(uint32_t(x), uint32_t(y),
+                                                                   uint32_t(s0 + k));
+                                        Vec2 offset = filter.sample(sampler.get_2d());
+                                        Vec2 lens = scene.camera.has_lens() ? sampler.get_2d()
+                                                                            : Vec2(0.5f, 0.5f);
+                                        rays_[k] = scene.camera.generate_ray(
+                                            Vec2(float(x) + 0.5f + offset.x,
+                                                 float(y) + 0.5f + offset.y),
+                                            lens);
+                                        resume_dim = sampler.dimension();
+                                    }
+                                    scene.geometry->intersect16(rays_, n, hits, found);
+                                    for (int k = 0; k < n; ++k) {
+                                        int s = s0 + k;
+                                        sampler.start_pixel_sample(uint32_t(x), uint32_t(y),
+                                                                   uint32_t(s), resume_dim);
+                                        PathSample ps = integrator.li(
+                                            rays_[k], sampler, found[k] ? &hits[k] : nullptr, true);
+                                        tile_rays += ps.rays;
+                                        if (!is_finite(ps.L)) {
+                                            ++tile_invalid;
+                                            continue;
+                                        }
+                                        p.L += ps.L;
+                                        if ((s & 1) == 0) p.L_even += ps.L;
+                                        if (s == 0) {
+                                            p.finger = ps.hit ? ps.aovs.finger : -1.0f;
+                                            p.id = float(ps.object_id);
+                                        }
+                                        if (ps.hit) {
+                                            p.alpha += 1;
+                                            p.albedo += ps.aovs.albedo;
+                                            p.shader += ps.aovs.shader_albedo;
+                                            p.dq += ps.aovs.dq;
+                                            p.normal += ps.normal;
+                                            p.depth += ps.depth;
+                                        }
+                                    }
+                                    // After a packet, so that every pass makes progress.
+                                    if (checkpointing &&
+                                        Clock::now() - last_checkpoint >= checkpoint_interval)
+                                        pause = true;
+                                }
+                                p.n = uint32_t(taken);
+                                tile_samples += uint64_t(taken - start);
+                            }
+                        rays += tile_rays;
+                        invalid += tile_invalid;
+                        round_samples += tile_samples;
+                        progress.advance(tile_samples, tile_samples);
+                    }
+                });
+            if (stopped || !pause) break;
+            hand_over();
+        }
         ++result.stats.rounds;
         const bool last = round + 1 == ends.size() || stopped;
         if (adaptive && !last) {
@@ -290,9 +328,9 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
             // A round the time limit skipped entirely has nothing new to show.
             if (opt.on_round && round_samples > 0) opt.on_round(film, int(round));
         }
-        begin = end;
         if (last) break;
     }
+    if (stopped && checkpointing) hand_over();
     progress.finish();
     result.stats.stopped_early = stopped;
     result.stats.seconds = progress.elapsed_s();

@@ -13,6 +13,11 @@
 // pixels do not soak up samples. A pixel stops when it and its 8 neighbours are below the
 // threshold; decisions are made between rounds, from the pixels' own sums, so they too do not
 // depend on the thread count.
+//
+// Checkpoints: every pixel's sums hold the whole packets it took, in sample order, and each
+// pass over a round starts every pixel at its own sample count; so a render stopped anywhere
+// and resumed (RenderOptions::resume) adds the same samples in the same order
+// (renders/render_checkpoint.h).
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -21,6 +26,7 @@
 
 #include "core/image.h"
 #include "renders/path_integrator.h"
+#include "renders/render_checkpoint.h"
 #include "scenes/scene.h"
 
 namespace blanch {
@@ -37,6 +43,20 @@ struct RenderOptions {
     const std::atomic<bool>* cancel = nullptr;
     /// Called with the film after every completed round of a progressive render.
     std::function<void(const Image& film, int round)> on_round;
+    /// Checkpoints (renders/render_checkpoint.h). Called with the render's state when the
+    /// render stops early (a cancel or the time limit), and between two passes every
+    /// checkpoint_interval_s seconds: the workers stop at their next packet boundary, the
+    /// state is handed over, and the round goes on where each pixel stopped (<= 0: after
+    /// every packet, for tests). Forces progressive rounds (which a threshold of 0 renders
+    /// as the plain render, bit for bit).
+    std::function<void(const RenderState& state)> on_checkpoint;
+    double checkpoint_interval_s = 60;
+    /// A state to resume from (a checkpoint, or one handed to on_checkpoint): the render
+    /// takes it over (moves from it) and goes on where it stopped; the image is the one an
+    /// uninterrupted render gives, bit for bit. Checked against the settings first
+    /// (check_render_state; std::invalid_argument if it does not fit). Forces progressive
+    /// rounds.
+    RenderState* resume = nullptr;
 };
 
 struct RenderStats {
