@@ -78,6 +78,7 @@ int cmd_render(const Args& args) {
     RenderOptions ro = render_options(o);
     CheckpointKey key;
     RenderState resumed;
+    bool checkpoint_saved = false;
     if (!checkpoint.empty()) {
         check_checkpoint_path(checkpoint);
         key = checkpoint_key(job, ro.strategy);
@@ -99,7 +100,18 @@ int cmd_render(const Args& args) {
             }
         }
         ro.checkpoint_interval_s = checkpoint_interval_s;
-        ro.on_checkpoint = [&](const RenderState& st) { write_checkpoint(checkpoint, key, st); };
+        // A checkpoint that cannot be written (a full disk) is a warning: the render goes on.
+        ro.on_checkpoint = [&](const RenderState& st) {
+            try {
+                write_checkpoint(checkpoint, key, st);
+                checkpoint_saved = true;
+            } catch (const std::exception& e) {
+                checkpoint_saved = false;
+                std::cerr << "blanch render: warning: " << checkpoint
+                          << ": cannot write the checkpoint (" << e.what()
+                          << "); the render goes on\n";
+            }
+        };
     }
     prepare_output("render", job, out.settings, o.quiet);  // before rendering
     ro.time_limit_s = time_limit_s;
@@ -136,9 +148,12 @@ int cmd_render(const Args& args) {
         for (const std::string& f : rendered.written) std::cerr << "  wrote " << f << "\n";
     }
     if (!checkpoint.empty()) {
-        if (r.stats.stopped_early) {
+        if (r.stats.stopped_early && checkpoint_saved) {
             std::cerr << "blanch render: saved " << checkpoint
                       << "; run the same command again to go on\n";
+        } else if (r.stats.stopped_early) {
+            std::cerr << "blanch render: the checkpoint " << checkpoint
+                      << " could not be saved (above)\n";
         } else {
             std::error_code ec;
             std::filesystem::remove(checkpoint, ec);
