@@ -216,7 +216,7 @@ TEST(Adaptive, ATimeLimitOrACancelStopsWithAValidFilm) {
 }
 
 // Through the binary: --time-limit ends a render of a million spp in time with the samples
-// taken; SIGINT ends one with exit code 130 and writes what was done.
+// taken; SIGINT ends one with exit code 130 (from its handler) and writes what was done.
 TEST(AdaptiveCli, TimeLimitAndInterruptWriteTheSamplesTaken) {
     namespace fs = std::filesystem;
     fs::path d = fs::temp_directory_path() / ("blanch_adaptive_" + std::to_string(::getpid()));
@@ -232,16 +232,16 @@ TEST(AdaptiveCli, TimeLimitAndInterruptWriteTheSamplesTaken) {
         EXPECT_GE(at(t, samples, p), 16.0f);
         EXPECT_LT(at(t, samples, p), 1048576.0f);
     }
-    // SIGINT once the first round's output is on disk (a fixed delay raced the scene set-up on a
-    // loaded machine): the render then stops after the tiles in flight and rewrites it.
-    const std::string out = (d / "i.exr").string();
-    std::string cmd = "sh -c '" + std::string(BLANCH_BINARY) + " render -q" + job +
-                      "--time-limit 1000 -o " + out + " 2>/dev/null & pid=$!; n=0; " +
-                      "while [ ! -f " + out + " ] && [ $n -lt 1200 ]; do sleep 0.05; n=$((n+1)); " +
-                      "done; kill -INT $pid; wait $pid'";
-    int status = std::system(cmd.c_str());
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 130);
+    // SIGINT once the first round is on disk (a time limit that never runs out writes the
+    // output after every round), so it lands in the render however loaded the machine is;
+    // the image is then rewritten with what was done.
+    pid_t pid = start_blanch("render -q" + job + "--time-limit 1e6 -o " + (d / "i.exr").string() +
+                             " 2>/dev/null");
+    ASSERT_GT(pid, 0);
+    const bool under_way = wait_for_file(d / "i.exr");
+    const int code = signal_and_wait(pid, SIGINT);  // -1: killed, no handler ran
+    ASSERT_TRUE(under_way);
+    EXPECT_EQ(code, 130);
     Image i = read_image((d / "i.exr").string(), false);
     for (float v : i.pixels) EXPECT_TRUE(std::isfinite(v));
     fs::remove_all(d);

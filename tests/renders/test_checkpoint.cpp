@@ -7,9 +7,6 @@
 // command resumes it to the uninterrupted render's EXR; a different job and a truncated
 // checkpoint exit 2.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -291,23 +288,13 @@ TEST(CheckpointCli, SigtermExits143AndTheSameCommandResumesToTheUninterruptedIma
     ASSERT_EQ(ref.code, 0) << ref.err;
 
     const std::string err = (d / "killed.txt").string();
-    const std::string cmd = "exec " + std::string(BLANCH_BINARY) + " render" + job +
-                            "--checkpoint " + ckpt + " --checkpoint-interval 0.2 -o " + out +
-                            " 2>" + err;
-    pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    while (!fs::exists(ckpt) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-        usleep(10000);
-    kill(pid, SIGTERM);
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal, not stopped by the handler";
-    EXPECT_EQ(WEXITSTATUS(status), 143) << slurp(err);
+    pid_t pid = start_blanch("render" + job + "--checkpoint " + ckpt +
+                             " --checkpoint-interval 0.2 -o " + out + " 2>" + err);
+    ASSERT_GT(pid, 0);
+    const bool under_way = wait_for_file(ckpt);
+    const int code = signal_and_wait(pid, SIGTERM);  // -1: killed, no handler ran
+    ASSERT_TRUE(under_way) << slurp(err);
+    EXPECT_EQ(code, 143) << slurp(err);
     EXPECT_NE(slurp(err).find("interrupted"), std::string::npos) << slurp(err);
     ASSERT_TRUE(fs::exists(ckpt));
     Image partial = read_image(out, false);

@@ -1,5 +1,6 @@
 // Runs the built `blanch` binary for end-to-end tests: exit code and captured output.
 #pragma once
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -72,6 +73,33 @@ inline CliResult run_blanch_in(const std::filesystem::path& cwd, const std::stri
     fs::remove(errf, ec);
     fs::remove(outf, ec);
     return r;
+}
+
+/// Starts `blanch <args>` (a shell word list; redirections allowed) without waiting: its pid.
+inline pid_t start_blanch(const std::string& args) {
+    const std::string cmd = "exec " + std::string(BLANCH_BINARY) + " " + args;
+    pid_t pid = fork();
+    if (pid == 0) {
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
+/// Waits until `path` exists (a sign that a started command is under way), at most
+/// `timeout_s` seconds. Returns whether it exists.
+inline bool wait_for_file(const std::filesystem::path& path, double timeout_s = 120) {
+    for (int i = 0; i < int(timeout_s * 100) && !std::filesystem::exists(path); ++i) usleep(10000);
+    return std::filesystem::exists(path);
+}
+
+/// Sends `sig` to a started command and waits for it: its exit code, or -1 if the signal
+/// killed it (no handler ran).
+inline int signal_and_wait(pid_t pid, int sig) {
+    kill(pid, sig);
+    int status = 0;
+    if (waitpid(pid, &status, 0) != pid) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace blanch::testing
