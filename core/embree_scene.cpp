@@ -133,6 +133,11 @@ static bool winding_agrees(const TriangleMesh& mesh) {
     return true;
 }
 
+Vec3 EmbreeScene::face_centroid(size_t t) const {
+    const uint32_t* v = &mesh_.indices[3 * t];
+    return (mesh_.positions[v[0]] + mesh_.positions[v[1]] + mesh_.positions[v[2]]) / 3.0f;
+}
+
 void EmbreeScene::compute_faces() {
     consistently_wound_ = winding_agrees(mesh_);
     const size_t n = mesh_.triangle_count();
@@ -148,9 +153,7 @@ void EmbreeScene::compute_faces() {
         tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
             set_thread_flags();
             for (size_t t = r.begin(); t != r.end(); ++t) {
-                const uint32_t* v = &mesh_.indices[3 * t];
-                Vec3 centroid =
-                    (mesh_.positions[v[0]] + mesh_.positions[v[1]] + mesh_.positions[v[2]]) / 3.0f;
+                const Vec3 centroid = face_centroid(t);
                 for (int side = 0; side < 2; ++side) {
                     Vec3 d = side == 0 ? -faces_[t].normal : faces_[t].normal;
                     SurfaceHit hit;
@@ -167,9 +170,7 @@ void EmbreeScene::compute_slab_thickness() {
         tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
             set_thread_flags();
             for (size_t t = r.begin(); t != r.end(); ++t) {
-                const uint32_t* v = &mesh_.indices[3 * t];
-                Vec3 centroid =
-                    (mesh_.positions[v[0]] + mesh_.positions[v[1]] + mesh_.positions[v[2]]) / 3.0f;
+                const Vec3 centroid = face_centroid(t);
                 for (int side = 0; side < 2; ++side) {
                     Vec3 d = side == 0 ? -faces_[t].normal : faces_[t].normal;
                     // E_cos[ℓ] = ∫ ℓ(μ) 2μ dμ, with μ stratified uniformly in [0, 1] (not

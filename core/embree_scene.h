@@ -78,6 +78,7 @@ class EmbreeScene {
   private:
     void fill_hit(uint32_t prim, float u, float v, float t, SurfaceHit* hit) const;
     void compute_faces();
+    Vec3 face_centroid(size_t t) const;  // where the thickness rays start
     TriangleMesh mesh_;
     // Per triangle, one cache line for the walk's entry: winding normal, the depths of the
     // mesh behind it and in front of it, and the equivalent slab thicknesses on each side.

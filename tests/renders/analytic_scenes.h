@@ -6,6 +6,7 @@
 
 #include "bsdf/diffuse_material.h"
 #include "core/environment_light.h"
+#include "core/rect_light.h"
 #include "scenes/scene.h"
 
 namespace blanch::testing {
@@ -84,6 +85,20 @@ inline double mean_covered(const Image& film, int c) {
             ++n;
         }
     return n ? sum / double(n) : -1.0;
+}
+
+/// A unit icosphere under one rect light and a constant environment, seen from the front:
+/// the adaptive-sampling and checkpoint tests' scene (a dim environment keeps the adaptive
+/// brightness floor in play).
+inline Scene lit_sphere_scene(int width, int height, float environment) {
+    CameraParams cam;
+    cam.from = Vec3(0.3f, 0.5f, 4);
+    cam.fov_deg = 40;
+    return make_scene(icosphere({0, 0, 0}, 1, 3), Rgb(0.7f),
+                      {std::make_shared<RectLight>(Vec3(1, 2, 1), Vec3(-0.4f, -1, -0.4f),
+                                                   Vec2(0.5f, 0.5f), Rgb(20)),
+                       std::make_shared<EnvironmentLight>(Rgb(environment))},
+                      cam, width, height);
 }
 
 }  // namespace blanch::testing

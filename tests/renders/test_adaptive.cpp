@@ -24,14 +24,7 @@ namespace {
 constexpr int kW = 40, kH = 28;
 
 Scene sphere_scene() {
-    CameraParams cam;
-    cam.from = Vec3(0.3f, 0.5f, 4);
-    cam.fov_deg = 40;
-    return make_scene(icosphere({0, 0, 0}, 1, 3), Rgb(0.7f),
-                      {std::make_shared<RectLight>(Vec3(1, 2, 1), Vec3(-0.4f, -1, -0.4f),
-                                                   Vec2(0.5f, 0.5f), Rgb(20)),
-                       std::make_shared<EnvironmentLight>(Rgb(0.2f))},
-                      cam, kW, kH);
+    return lit_sphere_scene(kW, kH, 0.2f);
 }
 
 RenderSettings settings(int spp, uint32_t seed, float threshold = 0) {
