@@ -22,10 +22,14 @@ int cmd_validate(const Args& args) {
         "Leave-one-out validation over every non-zero example of each set (paper Figure 11):\n"
         "relative error = MSE(synthesised, example) / MSE(zero-force image, example) over the\n"
         "mask. With several sets: the angle between their sigma_h and the Pearson correlation of\n"
-        "their first eigen textures (paper section 6).");
+        "their first eigen textures (paper section 6). With contact state (forces.csv's CoP,\n"
+        "spread, DIP columns): the contact-state model against force alone on the same\n"
+        "examples, each contact dimension alone and dropped, in validation_contact.png.");
     p.positional("DIR", "example set folders", &dirs, 1, -1);
     p.option("--json", "OUT", "JSON results (default OUTDIR/validation.json)", &json_path);
-    add_folder_output(p, &out_dir, "validation.png, validation.svg and validation.json",
+    add_folder_output(p, &out_dir,
+                      "validation.png, validation.svg, validation.json (and "
+                      "validation_contact.png with contact state)",
                       "validation");
     p.option("--resolution", "R", "longest side of the analysis images (default 256)",
              &o.resolution);
@@ -55,6 +59,15 @@ int cmd_validate(const Args& args) {
                                  : json_path;
     write_text_file(json, fitting::validation_json(sets, pairs));
     std::cerr << "blanch validate: wrote " << plot << " (and .svg) and " << json << "\n";
+    std::vector<PlotSpec> contact = fitting::contact_validation_panels(sets);
+    if (!contact.empty()) {
+        const std::string path =
+            (std::filesystem::path(out_dir) / "validation_contact.png").string();
+        write_figure(path, contact);
+        std::cerr << "blanch validate: wrote " << path
+                  << " (and .svg): the contact-state model against force alone, per contact "
+                     "dimension\n";
+    }
     return 0;
 }
 

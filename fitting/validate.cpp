@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -23,6 +24,12 @@ SetValidation validate_set(const PreparedSet& ps, const FitOptions& options) {
     v.analysis_mask = ps.mask;
     const int n = int(ps.linear.size());
     v.loo.resize(std::max(0, n - 1));
+    if (options.contact_state) {
+        std::vector<int> all(static_cast<size_t>(n));
+        for (int i = 0; i < n; ++i) all[size_t(i)] = i;
+        ContactPoints cp = contact_points(ps.set, all);
+        v.ablations = contact_ablations(varying_contact_groups(cp.dims, cp.x));
+    }
     // Each refit is independent: one task per left-out example, results by index.
     tbb::parallel_for(1, n, [&](int j) {
         FitResult fr = fit_model(ps, options, j);
@@ -53,6 +60,28 @@ SetValidation validate_set(const PreparedSet& ps, const FitOptions& options) {
             r.has_contact = true;
             r.mse_contact = masked_mse(fr.model.synthesize_coefficients(y), example, ps.mask);
             r.relative_error_contact = r.mse_naive > 0 ? r.mse_contact / r.mse_naive : 0.0;
+        }
+        if (!v.ablations.empty()) {
+            ContactPoints cp = contact_points(ps.set, fr.used);
+            std::vector<Coefficients> yc;
+            for (const ExampleRecord& e : fr.model.examples) {
+                Coefficients c{};
+                for (int k = 0; k < fr.model.components; ++k) c[k] = e.coefficients[k];
+                yc.push_back(c);
+            }
+            for (const ContactAblation& a : v.ablations) {
+                ContactSpline spline;
+                double rel = std::numeric_limits<double>::quiet_NaN();
+                if (r.mse_naive > 0 && fit_contact_ablation(a, cp.dims, cp.x, yc, &spline)) {
+                    // As FingertipModel::coefficients(ContactState) rounds them.
+                    Coefficients c = spline(r.contact);
+                    std::array<double, kMaxComponents> y{};
+                    for (int k = 0; k < fr.model.components; ++k) y[k] = float(c[k]);
+                    rel = masked_mse(fr.model.synthesize_coefficients(y), example, ps.mask) /
+                          r.mse_naive;
+                }
+                r.relative_error_ablation.push_back(rel);
+            }
         }
         v.loo[j - 1] = r;
     });
@@ -129,6 +158,22 @@ std::string validation_table(const std::vector<SetValidation>& sets,
     return o.str();
 }
 
+namespace {
+
+/// The relative errors of ablation variant `a` over the set's left-out examples.
+std::vector<double> ablation_errors(const SetValidation& s, size_t a) {
+    std::vector<double> e;
+    for (const LeaveOneOut& r : s.loo)
+        if (a < r.relative_error_ablation.size()) e.push_back(r.relative_error_ablation[a]);
+    return e;
+}
+
+double ablation_mean(const SetValidation& s, size_t a) {
+    return mean_finite(ablation_errors(s, a));
+}
+
+}  // namespace
+
 std::string contact_comparison(const SetValidation& s) {
     std::ostringstream o;
     char buf[256];
@@ -165,7 +210,27 @@ std::string contact_comparison(const SetValidation& s) {
                       sc / n);
         o << buf;
     }
+    if (!s.ablations.empty()) {
+        o << "  contact dimensions alone and dropped (each refitted without the example, its "
+             "metric chosen by leave-one-out; mean relative error):\n";
+        auto line = [&](const std::string& name, double mean) {
+            std::snprintf(buf, sizeof buf, "    %-44s %.4f\n", name.c_str(), mean);
+            o << buf;
+        };
+        line("force only", sf / std::max(n, 1));
+        for (size_t a = 0; a < s.ablations.size(); ++a)
+            line(s.ablations[a].name, ablation_mean(s, a));
+        line("contact state as fitted", sc / std::max(n, 1));
+    }
     return o.str();
+}
+
+double mean_finite(const std::vector<double>& v) {
+    double sum = 0;
+    int n = 0;
+    for (double e : v)
+        if (std::isfinite(e)) sum += e, ++n;
+    return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string validation_json(const std::vector<SetValidation>& sets,
@@ -195,6 +260,23 @@ std::string validation_json(const std::vector<SetValidation>& sets,
                 e["cop_mm"] = {r.contact.cop_mm[0], r.contact.cop_mm[1]};
             if (r.contact.has(kContactSpread)) e["spread_mm"] = r.contact.spread_mm;
             if (r.contact.has(kContactDip)) e["dip_deg"] = r.contact.dip_deg;
+        }
+        if (!s.ablations.empty()) {
+            js["contact_ablation"] = nlohmann::json::array();
+            for (size_t a = 0; a < s.ablations.size(); ++a) {
+                nlohmann::json ja;
+                ja["name"] = s.ablations[a].name;
+                ja["dims"] = nlohmann::json::array();
+                for (ContactDim d : s.ablations[a].dims) ja["dims"].push_back(contact_dim_name(d));
+                nlohmann::json per = nlohmann::json::array();  // leave_one_out order; null: no fit
+                for (double e : ablation_errors(s, a))
+                    per.push_back(std::isfinite(e) ? nlohmann::json(e) : nlohmann::json());
+                ja["relative_error"] = per;
+                const double mean = ablation_mean(s, a);
+                ja["mean_relative_error"] =
+                    std::isfinite(mean) ? nlohmann::json(mean) : nlohmann::json();
+                js["contact_ablation"].push_back(ja);
+            }
         }
         j["sets"].push_back(js);
     }
@@ -260,6 +342,139 @@ PlotSpec validation_plot(const std::vector<SetValidation>& sets) {
 
 void write_validation_plot(const std::string& path, const std::vector<SetValidation>& sets) {
     write_plot(path, validation_plot(sets));
+}
+
+namespace {
+
+std::string with_mean(const std::string& name, double mean) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, " (mean %.3g)", mean);
+    return name + buf;
+}
+
+/// The points (x_i, log10 e_i) where both are finite and e_i > 0.
+PlotSeries log_series(const std::string& label, Rgb color, PlotSeries::Style style,
+                      const std::vector<double>& x, const std::vector<double>& e) {
+    PlotSeries s;
+    s.label = label;
+    s.color = color;
+    s.style = style;
+    for (size_t i = 0; i < x.size() && i < e.size(); ++i)
+        if (std::isfinite(x[i]) && std::isfinite(e[i]) && e[i] > 0) {
+            s.x.push_back(x[i]);
+            s.y.push_back(std::log10(e[i]));
+        }
+    return s;
+}
+
+}  // namespace
+
+std::vector<PlotSpec> contact_validation_panels(const std::vector<SetValidation>& sets) {
+    const Rgb force_only(0.12f, 0.47f, 0.71f), fitted(0.84f, 0.15f, 0.16f);
+    const Rgb palette[] = {Rgb(0.17f, 0.63f, 0.17f), Rgb(0.58f, 0.40f, 0.74f),
+                           Rgb(1.0f, 0.5f, 0.05f),   Rgb(0.55f, 0.34f, 0.29f),
+                           Rgb(0.89f, 0.47f, 0.76f), Rgb(0.74f, 0.74f, 0.13f),
+                           Rgb(0.09f, 0.75f, 0.81f)};
+    const std::string y_label = "log10 of MSE(model) / MSE(naive)";
+    std::vector<PlotSpec> panels;
+    for (const SetValidation& s : sets) {
+        std::vector<const LeaveOneOut*> rows;
+        for (const LeaveOneOut& r : s.loo)
+            if (r.has_contact) rows.push_back(&r);
+        if (rows.empty()) continue;
+        const std::string name = set_display_name(s.dir);
+        std::vector<double> force, e_force, e_contact;
+        for (const LeaveOneOut* r : rows) {
+            force.push_back(r->force_n);
+            e_force.push_back(r->relative_error);
+            e_contact.push_back(r->relative_error_contact);
+        }
+        // Each group alone with the force (and all of them when there are two), then, with
+        // three groups, each dropped: one panel each, so that neither has more than five
+        // curves.
+        auto ablation_panel = [&](const std::string& what, bool dropped) {
+            PlotSpec p;
+            p.title = name + ": leave-one-out error, " + what;
+            p.x_label = "force of the left-out example (N)";
+            p.y_label = y_label;
+            if (!dropped)
+                p.series.push_back(log_series(with_mean("force only", mean_finite(e_force)),
+                                              force_only, PlotSeries::Style::LinePoints, force,
+                                              e_force));
+            const bool has_dropped = std::any_of(
+                s.ablations.begin(), s.ablations.end(),
+                [](const ContactAblation& a) { return a.kind == ContactAblation::Kind::Dropped; });
+            for (size_t a = 0; a < s.ablations.size(); ++a) {
+                const ContactAblation::Kind k = s.ablations[a].kind;
+                const bool here = dropped ? k != ContactAblation::Kind::Alone
+                                          : k == ContactAblation::Kind::Alone ||
+                                                (k == ContactAblation::Kind::All && !has_dropped);
+                if (!here) continue;
+                std::vector<double> e;
+                for (const LeaveOneOut* r : rows)
+                    e.push_back(a < r->relative_error_ablation.size()
+                                    ? r->relative_error_ablation[a]
+                                    : std::numeric_limits<double>::quiet_NaN());
+                p.series.push_back(log_series(with_mean(s.ablations[a].name, mean_finite(e)),
+                                              palette[a % 7], PlotSeries::Style::LinePoints, force,
+                                              e));
+            }
+            p.series.push_back(
+                log_series(with_mean("contact state as fitted", mean_finite(e_contact)), fitted,
+                           PlotSeries::Style::LinePoints, force, e_contact));
+            PlotSeries naive;
+            naive.label = "naive (zero-force image)";
+            naive.color = Rgb(0.5f);
+            naive.x = {0.0, *std::max_element(force.begin(), force.end())};
+            naive.y = {0.0, 0.0};
+            p.series.push_back(naive);
+            return p;
+        };
+        panels.push_back(ablation_panel(s.ablations.empty()
+                                            ? "contact state against force alone"
+                                            : "each contact dimension alone with the force",
+                                        false));
+        if (std::any_of(s.ablations.begin(), s.ablations.end(), [](const ContactAblation& a) {
+                return a.kind == ContactAblation::Kind::Dropped;
+            }))
+            panels.push_back(ablation_panel("each contact dimension dropped", true));
+
+        // Against each contact group the set gives.
+        double cx = 0, cy = 0;
+        for (const LeaveOneOut* r : rows) cx += r->contact.cop_mm[0], cy += r->contact.cop_mm[1];
+        cx /= double(rows.size());
+        cy /= double(rows.size());
+        struct Axis {
+            ContactField field;
+            const char* what;
+        };
+        for (Axis ax : {Axis{kContactCop, "distance of the CoP from the examples' mean (mm)"},
+                        Axis{kContactSpread, "contact spread (mm)"},
+                        Axis{kContactDip, "DIP flexion (degrees)"}}) {
+            if (!std::all_of(rows.begin(), rows.end(),
+                             [&](const LeaveOneOut* r) { return r->contact.has(ax.field); }))
+                continue;
+            std::vector<double> x;
+            for (const LeaveOneOut* r : rows)
+                x.push_back(ax.field == kContactCop
+                                ? std::hypot(r->contact.cop_mm[0] - cx, r->contact.cop_mm[1] - cy)
+                            : ax.field == kContactSpread ? r->contact.spread_mm
+                                                         : r->contact.dip_deg);
+            PlotSpec p;
+            p.title = name + ": leave-one-out error against the " +
+                      (ax.field == kContactCop      ? std::string("centre of pressure")
+                       : ax.field == kContactSpread ? std::string("contact spread")
+                                                    : std::string("DIP angle"));
+            p.x_label = ax.what;
+            p.y_label = y_label;
+            p.series.push_back(
+                log_series("force only", force_only, PlotSeries::Style::Points, x, e_force));
+            p.series.push_back(log_series("contact state as fitted", fitted,
+                                          PlotSeries::Style::Points, x, e_contact));
+            panels.push_back(p);
+        }
+    }
+    return panels;
 }
 
 }  // namespace blanch::fitting

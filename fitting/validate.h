@@ -3,12 +3,15 @@
 // relative error of Figure 11 is MSE(synth, example) / MSE(naive, example) over the mask),
 // and, across example sets, the angle between their σh and the Pearson correlation of their
 // first eigen textures. With contact state, every left-out example is also synthesised by
-// the contact-state model, so the two are compared on the same examples (issue 14).
+// the contact-state model, so the two are compared on the same examples (issue 14), and by
+// each variant of the contact-dimension ablation (fitting/contact_ablation.h: each group of
+// dimensions alone with the force, each dropped, all), so that each dimension's worth shows.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "core/plot.h"
+#include "fitting/contact_ablation.h"
 #include "fitting/fit.h"
 
 namespace blanch::fitting {
@@ -24,6 +27,9 @@ struct LeaveOneOut {
     bool has_contact = false;
     double mse_contact = 0, relative_error_contact = 0;
     ContactState contact{};  // the example's contact state (force, CoP, spread, DIP as given)
+    // Per SetValidation::ablations, the relative error of that variant refitted without the
+    // example; NaN where the refit could not fit it.
+    std::vector<double> relative_error_ablation{};
 };
 
 struct SetValidation {
@@ -31,7 +37,13 @@ struct SetValidation {
     FingertipModel model;  // fitted on every example
     Image analysis_mask;
     std::vector<LeaveOneOut> loo;  // by increasing force
+    // The contact-dimension ablation's variants (empty when the set varies fewer than two
+    // groups of contact dimensions: the contact model is then the only variant).
+    std::vector<ContactAblation> ablations;
 };
+
+/// The mean relative error over the examples where it is finite (NaN if none).
+double mean_finite(const std::vector<double>& v);
 
 /// Registration is done once on the whole set (it only aligns photos); σh, exposure, PCA
 /// and splines are refitted without the left-out example, and its exposure is compensated
@@ -49,7 +61,7 @@ std::vector<SetComparison> compare_sets(const std::vector<SetValidation>& sets);
 double masked_pearson(const Image& a, const Image& b, const Image& mask_a, const Image& mask_b);
 
 /// The contact-state model against the force-only one, per left-out example (with its
-/// contact state) and the mean relative error of each.
+/// contact state) and the mean relative error of each, then the ablation's means.
 std::string contact_comparison(const SetValidation& set);
 
 std::string validation_table(const std::vector<SetValidation>& sets,
@@ -65,5 +77,12 @@ PlotSpec validation_plot(const std::vector<SetValidation>& sets);
 
 /// validation_plot written as PNG and an .svg twin.
 void write_validation_plot(const std::string& path, const std::vector<SetValidation>& sets);
+
+/// Per set with a contact-state model, panels of log10 relative error: against force for the
+/// force-only model, the contact-state model and each ablation variant (legend: their means);
+/// then against each contact group of the set (the CoP's distance from the pressed examples'
+/// mean, the spread, the DIP angle) for the force-only and contact-state models. Empty when no
+/// set has a contact-state model.
+std::vector<PlotSpec> contact_validation_panels(const std::vector<SetValidation>& sets);
 
 }  // namespace blanch::fitting

@@ -3,7 +3,9 @@
 // brute-force refits, the pressure grid's CoP and spread against their closed forms, and on
 // synthetic captures: a capture varying the CoP gets a contact-state model whose leave-one-out
 // error beats the force-only model at every off-centre example and whose metric recovers the
-// generating length scales within a factor of 2; a force-only capture gets today's model.
+// generating length scales within a factor of 2 (CoP axes, DIP and spread; all four together
+// with 60 examples); a force-only capture gets today's model; validation ablates each contact
+// dimension (alone with the force, all together) and plots the error against each.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "fitting/contact_ablation.h"
 #include "fitting/contact_metric.h"
 #include "fitting/contact_spline.h"
 #include "fitting/example_set.h"
@@ -72,6 +75,20 @@ SynthOptions contact_synth(bool cop) {
     o.seed = 3;
     o.vary_cop = cop;
     return o;
+}
+
+/// The fit of a synthetic contact capture at 128² (made once under `name`) and its truth.
+struct SynthFit {
+    FitResult fit;
+    nlohmann::json truth;
+};
+SynthFit fit_synth(const std::string& name, const SynthOptions& so) {
+    std::string dir = fixture::synth_set(name, so);
+    FitOptions o;
+    o.resolution = 128;
+    SynthFit r{fit_model(prepare_examples(read_example_set(dir), o), o),
+               nlohmann::json::parse(blanch::read_text_file(dir + "/truth.json"))};
+    return r;
 }
 
 }  // namespace
@@ -279,19 +296,21 @@ std::string force_only_set() {
     return dir.string();
 }
 
-TEST(ContactModel, VaryingDipRecoversItsScaleAgainstTheCops) {
+TEST(ContactModel, VaryingDipOrSpreadRecoversItsScaleAgainstTheCops) {
     // DIP flexion and the CoP along the pad shift the same pattern along the finger, by
     // kSynthDipGain per degree and kSynthCopGain per mm: their scales' ratio is the gains'.
-    SynthOptions so = contact_synth(true);
-    so.vary_dip = true;
-    std::string dir = fixture::synth_set("contact_cop_dip", so);
-    FitOptions o;
-    o.resolution = 128;
-    FitResult fit = fit_model(prepare_examples(read_example_set(dir), o), o);
-    ASSERT_TRUE(fit.model.contact.has_value());
-    auto truth = nlohmann::json::parse(blanch::read_text_file(dir + "/truth.json"));
-    expect_scale_ratio(fit.model.contact->spline, truth, ContactDim::Dip, ContactDim::CopY);
-    EXPECT_LT(fit.model.contact->loo, 0.1 * fit.model.contact->force_only_loo);
+    // The spread narrows the patterns (docs/synth.md); its generating scale is the spread
+    // change that alters the profile as much as a one-sigma shift.
+    for (ContactDim d : {ContactDim::Dip, ContactDim::Spread}) {
+        SynthOptions so = contact_synth(true);
+        so.vary_dip = d == ContactDim::Dip;
+        so.vary_spread = d == ContactDim::Spread;
+        SynthFit r = fit_synth(so.vary_dip ? "contact_cop_dip" : "contact_cop_spread", so);
+        ASSERT_TRUE(r.fit.model.contact.has_value()) << contact_dim_name(d);
+        expect_scale_ratio(r.fit.model.contact->spline, r.truth, d, ContactDim::CopY);
+        EXPECT_LT(r.fit.model.contact->loo, 0.1 * r.fit.model.contact->force_only_loo)
+            << contact_dim_name(d);
+    }
 }
 
 TEST(ContactModel, ForceOnlyCaptureGivesTodaysModel) {
@@ -349,4 +368,125 @@ TEST(ContactModel, ValidationComparesContactStateWithForceAloneOnTheSameExamples
     auto j = nlohmann::json::parse(validation_json({v}, {}));
     EXPECT_TRUE(j["sets"][0]["leave_one_out"][0].contains("relative_error_contact"));
     EXPECT_EQ(validation_plot({v}).series.size(), 3u);  // force only, contact state, naive
+    // Varying one group of contact dimensions, there is no variant but the contact model
+    // itself: its panels are the error against force and against the CoP.
+    EXPECT_TRUE(v.ablations.empty());
+    EXPECT_EQ(contact_validation_panels({v}).size(), 2u);
+}
+
+TEST(ContactModel, ValidationAblatesEachContactDimensionAndPlotsTheErrorAgainstIt) {
+    // CoP and DIP both move the truth's patterns (docs/synth.md): with both, the model beats
+    // either alone, and the CoP, the larger shift, alone beats force alone.
+    SynthOptions so = contact_synth(true);
+    so.vary_dip = true;
+    std::string dir = fixture::synth_set("contact_cop_dip", so);
+    FitOptions o;
+    o.resolution = 64;
+    SetValidation v = validate_set(prepare_examples(read_example_set(dir), o), o);
+    ASSERT_EQ(v.ablations.size(), 3u);
+    EXPECT_EQ(v.ablations[0].name, "force + cop");
+    EXPECT_EQ(v.ablations[1].name, "force + dip");
+    EXPECT_EQ(v.ablations[2].name, "force + cop + dip (all)");
+    EXPECT_EQ(v.ablations[2].dims, (std::vector<ContactDim>{ContactDim::Force, ContactDim::CopX,
+                                                            ContactDim::CopY, ContactDim::Dip}));
+    std::vector<std::vector<double>> e(3);
+    std::vector<double> force_only;
+    for (const LeaveOneOut& r : v.loo) {
+        ASSERT_EQ(r.relative_error_ablation.size(), 3u) << r.image;
+        for (size_t a = 0; a < 3; ++a) {
+            EXPECT_TRUE(std::isfinite(r.relative_error_ablation[a])) << r.image << " " << a;
+            e[a].push_back(r.relative_error_ablation[a]);
+        }
+        force_only.push_back(r.relative_error);
+    }
+    const double cop = mean_finite(e[0]), dip = mean_finite(e[1]), all = mean_finite(e[2]);
+    EXPECT_LT(cop, mean_finite(force_only));
+    EXPECT_LT(all, cop);
+    EXPECT_LT(all, dip);
+
+    std::string table = validation_table({v}, {});
+    EXPECT_NE(table.find("force + cop + dip (all)"), std::string::npos) << table;
+    auto j = nlohmann::json::parse(validation_json({v}, {}));
+    const auto& ja = j["sets"][0]["contact_ablation"];
+    ASSERT_EQ(ja.size(), 3u);
+    EXPECT_EQ(ja[1]["name"], "force + dip");
+    EXPECT_EQ(ja[1]["dims"], (nlohmann::json{"force_n", "dip_deg"}));
+    EXPECT_EQ(ja[1]["relative_error"].size(), v.loo.size());
+    EXPECT_NEAR(ja[1]["mean_relative_error"].get<double>(), dip, 1e-12);
+
+    // The panels: the ablation against force, then the error against the CoP and the DIP
+    // (no spread in this capture), each with the force-only and contact-state models.
+    std::vector<blanch::PlotSpec> panels = contact_validation_panels({v});
+    ASSERT_EQ(panels.size(), 3u);
+    std::vector<std::string> labels;
+    for (const blanch::PlotSeries& ps : panels[0].series) labels.push_back(ps.label);
+    ASSERT_EQ(labels.size(), 6u);  // force only, 3 variants, as fitted, naive
+    EXPECT_EQ(labels[2].rfind("force + dip (mean ", 0), 0u) << labels[2];
+    EXPECT_NE(panels[1].x_label.find("CoP"), std::string::npos);
+    EXPECT_NE(panels[2].x_label.find("DIP"), std::string::npos);
+    // Each point of the DIP panel is an example's DIP and log10 relative error.
+    ASSERT_EQ(panels[2].series[0].x.size(), v.loo.size());
+    EXPECT_NEAR(panels[2].series[0].x[3], v.loo[3].contact.dip_deg, 1e-12);
+    EXPECT_NEAR(panels[2].series[1].y[3], std::log10(v.loo[3].relative_error_contact), 1e-12);
+}
+
+TEST(ContactModel, AblationVariantsForThreeGroups) {
+    std::vector<ContactDim> dims = {ContactDim::Force, ContactDim::CopX, ContactDim::CopY,
+                                    ContactDim::Spread, ContactDim::Dip};
+    std::vector<std::vector<double>> x = {{0, 0, 0, 3, 10}, {1, 1, 0, 3, 12}, {2, 0, 1, 4, 10}};
+    EXPECT_EQ(
+        varying_contact_groups(dims, x),
+        (std::vector<ContactGroup>{ContactGroup::Cop, ContactGroup::Spread, ContactGroup::Dip}));
+    // A constant column is not a group the capture varies; cop_y constant takes the CoP out.
+    for (auto& r : x) r[2] = 0.5;
+    EXPECT_EQ(varying_contact_groups(dims, x),
+              (std::vector<ContactGroup>{ContactGroup::Spread, ContactGroup::Dip}));
+    std::vector<ContactAblation> a =
+        contact_ablations({ContactGroup::Cop, ContactGroup::Spread, ContactGroup::Dip});
+    std::vector<std::string> names;
+    for (const ContactAblation& v : a) names.push_back(v.name);
+    EXPECT_EQ(names,
+              (std::vector<std::string>{
+                  "force + cop", "force + spread", "force + dip",
+                  "force + spread + dip (without cop)", "force + cop + dip (without spread)",
+                  "force + cop + spread (without dip)", "force + cop + spread + dip (all)"}));
+    EXPECT_EQ(a[3].kind, ContactAblation::Kind::Dropped);
+    EXPECT_TRUE(contact_ablations({ContactGroup::Dip}).empty());
+}
+
+TEST(ContactModel, VaryingCopSpreadAndDipRecoversEveryScaleWithSixtyExamples) {
+    // The spread narrows the patterns (docs/synth.md); its generating scale is the spread
+    // change that alters the profile as much as a one-sigma shift. With all four contact
+    // dimensions and 30 examples the metric may leave one out (scale x100: docs/fitting.md);
+    // with 60 every ratio to cop_y is within a factor of 2.
+    SynthOptions so = contact_synth(true);
+    so.vary_spread = so.vary_dip = true;
+    so.count = 60;
+    SynthFit r = fit_synth("contact_all60", so);
+    ASSERT_TRUE(r.fit.model.contact.has_value());
+    const ContactSpline& c = r.fit.model.contact->spline;
+    ASSERT_EQ(c.dims.size(), 5u);
+    for (ContactDim d : {ContactDim::CopX, ContactDim::Spread, ContactDim::Dip})
+        expect_scale_ratio(c, r.truth, d, ContactDim::CopY);
+    EXPECT_LT(r.fit.model.contact->loo, 0.1 * r.fit.model.contact->force_only_loo);
+}
+
+TEST(ContactModel, ValidateCommandWritesTheContactPlots) {
+    std::string dir = fixture::synth_set("contact_cop", contact_synth(true));
+    fs::path out = fixture::scratch_dir() / "contact_validate_cli";
+    fs::remove_all(out);
+    fixture::CommandResult r =
+        fixture::run_blanch("validate \"" + dir + "\" -o \"" + out.string() + "\" --resolution 32");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("contact state against force alone"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(out / "validation_contact.png")) << r.output;
+    EXPECT_TRUE(fs::exists(out / "validation_contact.svg"));
+    // A force-only set writes no contact plot.
+    fs::path plain = fixture::scratch_dir() / "contact_validate_cli_plain";
+    fs::remove_all(plain);
+    r = fixture::run_blanch("validate \"" + force_only_set() + "\" -o \"" + plain.string() +
+                            "\" --resolution 32");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(plain / "validation.png"));
+    EXPECT_FALSE(fs::exists(plain / "validation_contact.png"));
 }
