@@ -14,7 +14,8 @@ blanch's reference alpha is 1; same camera for both):
   RMSE      sqrt(mean (img - ref)^2) over pixels and RGB channels, linear radiance
   relMSE    mean (img - ref)^2 / (ref^2 + 0.01)
   time      the renderer's path-tracing seconds: blanch's own timer, Cycles' render() minus
-            its sync (cycles_scene.py's trace_s); the fastest of --runs
+            its sync (cycles_scene.py's trace_s); the fastest of --runs (--cpu-time: blanch's
+            CPU-seconds / threads)
   RMSE^2*t  the inefficiency: lower reaches a given error sooner
 and, with --cycles, the efficiency ratio (RMSE_b^2 t_b) / (RMSE_c^2 t_c) per spp (< 1: blanch
 reaches Cycles' noise in less time) and the relative difference of the two references' means
@@ -64,6 +65,9 @@ def parse_args():
     ap.add_argument("--blanch", default=None, help="blanch binary (default build/blanch)")
     ap.add_argument("--out", default=os.path.join(ROOT, "renders", "out", "equal_error"))
     ap.add_argument("--json", default=None, help="also write the figures as JSON")
+    ap.add_argument("--cpu-time", action="store_true",
+                    help="blanch only: time = CPU-seconds / threads instead of wall seconds (a "
+                         "shared machine's load disturbs it less)")
     ap.add_argument("--label", default=None, help="name of this configuration in the output")
     a = ap.parse_args()
     a.spp = [int(s) for s in a.spp.split(",") if s]
@@ -115,10 +119,11 @@ class Blanch:
         if self.a.res:
             cmd += ["--res", self.a.res]
         text = run(cmd, out + ".log")
-        m = re.search(r"threads, ([0-9.e+-]+) s, ", text)
+        m = re.search(r"threads, ([0-9.e+-]+) s, .* ([0-9.e+-]+) CPU-s", text)
         if not m:
             raise SystemExit("equal_error.py: no timing line in %s.log" % out)
-        return float(m.group(1))
+        # CPU-seconds per thread: on a shared machine, less disturbed by others' load
+        return float(m.group(2)) / self.a.threads if self.a.cpu_time else float(m.group(1))
 
 
 class Cycles:

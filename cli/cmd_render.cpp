@@ -125,11 +125,14 @@ int cmd_render(const Args& args) {
     std::signal(SIGTERM, SIG_DFL);
     const RenderResult& r = rendered.result;
     if (!o.quiet) {
-        // Seconds only (bench/*.sh parse "N threads, S s, R Mrays/s"), 3 significant digits.
-        char timing[96];
+        // bench/*.sh and bench/equal_error.py parse "N threads, S s, R Mrays/s, C CPU-s";
+        // 3 significant digits.
+        char timing[128];
         std::snprintf(timing, sizeof timing,
-                      r.stats.seconds < 10 ? "%.2f s, %.3g Mrays/s" : "%.1f s, %.3g Mrays/s",
-                      r.stats.seconds, double(r.stats.rays) / r.stats.seconds * 1e-6);
+                      r.stats.seconds < 10 ? "%.2f s, %.3g Mrays/s, %.3g CPU-s"
+                                           : "%.1f s, %.3g Mrays/s, %.3g CPU-s",
+                      r.stats.seconds, double(r.stats.rays) / r.stats.seconds * 1e-6,
+                      r.stats.cpu_seconds);
         std::cerr << "blanch render: " << job.render.width << "x" << job.render.height << " at ";
         if (r.stats.stopped_early || job.render.noise_threshold > 0) {
             char spp[64];

@@ -29,10 +29,15 @@ void JobOverrides::add_to(ArgParser& p, unsigned which) {
                  &forces);
     if (which & kAdaptive) {
         p.option("--noise-threshold", "T",
-                 "adaptive sampling: a pixel stops once its relative error is below T (0..1, "
-                 "e.g. 0.02; 0 turns it off); --spp is then the most a pixel takes (default: "
-                 "the job's render.noise_threshold)",
+                 "adaptive sampling to a relative error of T (0..1, e.g. 0.01; 0 turns it "
+                 "off), as --noise-metric says; --spp is then the most a pixel takes "
+                 "(default: the job's render.noise_threshold)",
                  &noise_threshold);
+        p.option("--noise-metric", "M",
+                 "what --noise-threshold measures: image (the default: the image's RMS error "
+                 "over its mean brightness, samples where the noise is) or pixel (each "
+                 "pixel's own relative error, as Cycles; dark regions get more)",
+                 &noise_metric);
         p.option("--min-spp", "N",
                  "samples every pixel takes before adaptive sampling may stop it (default: "
                  "the job's render.min_spp, 16)",
@@ -118,6 +123,13 @@ Job load_job_with_overrides(const JobOverrides& o) {
         if (!(o.noise_threshold >= 0 && o.noise_threshold <= 1))
             throw UsageError("--noise-threshold must be in [0, 1]");
         job.render.noise_threshold = float(o.noise_threshold);
+    }
+    if (!o.noise_metric.empty()) {
+        if (o.noise_metric != "image" && o.noise_metric != "pixel")
+            throw UsageError("--noise-metric: expected image or pixel, got '" + o.noise_metric +
+                             "'");
+        job.render.noise_metric =
+            o.noise_metric == "pixel" ? NoiseMetric::Pixel : NoiseMetric::Image;
     }
     if (o.min_spp != kNotGiven) {
         if (o.min_spp < 1) throw UsageError("--min-spp must be >= 1");

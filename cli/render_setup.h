@@ -37,6 +37,7 @@ struct JobOverrides {
     int threads = 0;              // 0: all cores
     double noise_threshold = -1;  // < 0: the job's
     int min_spp = kNotGiven;      // kNotGiven: the job's
+    std::string noise_metric;     // "": the job's
     bool quiet = false;
     std::string mode;                                   // skin mode override
     std::vector<std::string> forces;                    // "finger=newtons", repeatable

@@ -25,7 +25,7 @@ constexpr uint32_t kFormat = 1;
 constexpr size_t kMaxKeyBytes = 1 << 16;
 constexpr size_t kFloatsPerPixel = 20;
 constexpr size_t kPixelBytes = kFloatsPerPixel * 4 + 4;
-// magic, format, key length | width, height, round, floor, rays, invalid
+// magic, format, key length | width, height, round, brightness, rays, invalid
 constexpr size_t kPreambleBytes = 8 + 4 + 4;
 constexpr size_t kSizesBytes = 4 * 4 + 8 * 2;
 
@@ -134,6 +134,7 @@ CheckpointKey checkpoint_key(const Job& job, LightStrategy strategy) {
     key.emplace_back("max_depth", std::to_string(rs.max_depth));
     key.emplace_back("noise_threshold", num(rs.noise_threshold));
     key.emplace_back("min_spp", std::to_string(rs.min_spp));
+    key.emplace_back("noise_metric", rs.noise_metric == NoiseMetric::Pixel ? "pixel" : "image");
     std::string forces;
     for (double f : job.forces_n) forces += (forces.empty() ? "" : ",") + num(f);
     key.emplace_back("forces_n", forces);
@@ -153,7 +154,7 @@ void check_render_state(const RenderState& st, const RenderSettings& rs) {
     if (st.round < 0 || size_t(st.round) >= ends.size())
         fail("round " + std::to_string(st.round) + " is not one of the render's " +
              std::to_string(ends.size()));
-    if (!std::isfinite(st.floor) || st.floor < 0) fail("its brightness floor is not finite");
+    if (!std::isfinite(st.brightness) || st.brightness < 0) fail("its brightness is not finite");
     const uint32_t begin = st.round > 0 ? uint32_t(ends[size_t(st.round) - 1]) : 0;
     const uint32_t end = uint32_t(ends[size_t(st.round)]);
     for (size_t i = 0; i < n; ++i) {
@@ -204,7 +205,7 @@ void write_checkpoint(const std::string& path, const CheckpointKey& key, const R
     put<int32_t>(out, st.width);
     put<int32_t>(out, st.height);
     put<int32_t>(out, st.round);
-    put<float>(out, st.floor);
+    put<float>(out, st.brightness);
     put<uint64_t>(out, st.rays);
     put<uint64_t>(out, st.invalid_samples);
     for (const PixelSums& p : st.sums) {
@@ -266,7 +267,7 @@ RenderState read_checkpoint(const std::string& path, const CheckpointKey& expect
     st.width = get<int32_t>(p);
     st.height = get<int32_t>(p);
     st.round = get<int32_t>(p);
-    st.floor = get<float>(p);
+    st.brightness = get<float>(p);
     st.rays = get<uint64_t>(p);
     st.invalid_samples = get<uint64_t>(p);
     if (st.width != rs.width || st.height != rs.height)

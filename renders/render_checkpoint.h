@@ -33,8 +33,8 @@ struct PixelSums {
 
 struct RenderState {
     int width = 0, height = 0;
-    int round = 0;    // index into round_ends(): the round in progress
-    float floor = 0;  // adaptive sampling's brightness floor (set after round 0)
+    int round = 0;         // index into round_ends(): the round in progress
+    float brightness = 0;  // the image's mean pixel brightness after round 0 (adaptive)
     uint64_t rays = 0, invalid_samples = 0;  // counters so far, for the statistics
     std::vector<PixelSums> sums;             // width * height, row-major
     std::vector<uint8_t> active;             // 1: the pixel takes more samples

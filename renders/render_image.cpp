@@ -114,6 +114,72 @@ float relative_error(const PixelSums& p, float floor) {
     return diff / (2 * std::max(mean.x + mean.y + mean.z, floor));
 }
 
+/// A pixel's per-sample variance (channel mean) from its two interleaved halves: their
+/// difference has variance sigma^2 (1/n_even + 1/n_odd).
+float sample_variance(const PixelSums& p) {
+    if (p.n < 2) return 0.0f;
+    float n_even = float((p.n + 1) / 2), n_odd = float(p.n / 2);
+    Rgb d = p.L_even / n_even - (p.L - p.L_even) / n_odd;
+    return (d.x * d.x + d.y * d.y + d.z * d.z) / (3.0f * (1.0f / n_even + 1.0f / n_odd));
+}
+
+/// Pixel metric: a pixel goes on while it or one of its 8 neighbours has a relative error at or
+/// above the threshold. Marks the pixels that stop with 2.
+void mark_stopping_pixel_metric(const std::vector<PixelSums>& sums, float floor, float threshold,
+                                int width, int height, std::vector<uint8_t>& active,
+                                std::vector<float>& error) {
+    const size_t n_pixels = sums.size();
+    tbb::parallel_for(size_t(0), n_pixels, [&](size_t i) {
+        error[i] = active[i] ? relative_error(sums[i], floor) : 0.0f;
+    });
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            size_t i = size_t(y) * width + x;
+            if (!active[i]) continue;
+            bool go_on = false;
+            for (int dy = -1; dy <= 1 && !go_on; ++dy)
+                for (int dx = -1; dx <= 1 && !go_on; ++dx) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
+                    size_t j = size_t(yy) * width + xx;
+                    go_on = active[j] && error[j] >= threshold;
+                }
+            if (!go_on) active[i] = 2;
+        }
+}
+
+/// Image metric (Neyman allocation): the samples that minimise the image's summed squared
+/// error for their number are n_i ∝ sigma_i; the constant that makes that error (T mu)^2 per
+/// pixel is sum_j sigma_j / (N (T mu)^2). sigma_i is the pixel's noise averaged over its 3x3
+/// neighbourhood (one pixel's two halves are too noisy an estimate alone, and noise varies
+/// smoothly), from every pixel's sums, stopped or not. Marks the pixels that have their share
+/// with 2.
+void mark_stopping_image_metric(const std::vector<PixelSums>& sums, float brightness,
+                                float threshold, int width, int height,
+                                std::vector<uint8_t>& active, std::vector<float>& variance,
+                                std::vector<float>& sigma) {
+    const size_t n_pixels = sums.size();
+    tbb::parallel_for(size_t(0), n_pixels,
+                      [&](size_t i) { variance[i] = sample_variance(sums[i]); });
+    constexpr int R = 1;  // 3x3; 5x5 measured no better on the default job
+    tbb::parallel_for(0, height, [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            double v = 0;
+            int k = 0;
+            for (int yy = std::max(0, y - R); yy <= std::min(height - 1, y + R); ++yy)
+                for (int xx = std::max(0, x - R); xx <= std::min(width - 1, x + R); ++xx, ++k)
+                    v += variance[size_t(yy) * width + xx];
+            sigma[size_t(y) * width + x] = float(std::sqrt(v / k));
+        }
+    });
+    double sigma_sum = 0;  // serial: the same whatever the thread count
+    for (float s : sigma) sigma_sum += s;
+    const double target = double(threshold) * double(brightness);
+    const double per_sigma = sigma_sum / (double(n_pixels) * target * target);
+    for (size_t i = 0; i < n_pixels; ++i)
+        if (active[i] && double(sums[i].n) >= per_sigma * double(sigma[i])) active[i] = 2;
+}
+
 }  // namespace
 
 RenderResult render_image(const Scene& scene, const RenderSettings& rs, const RenderOptions& opt) {
@@ -149,7 +215,7 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     }
     std::vector<PixelSums>& sums = st.sums;
     std::vector<uint8_t>& active = st.active;
-    std::vector<float> error(adaptive ? n_pixels : 0);
+    std::vector<float> error(adaptive ? n_pixels : 0), sigma(adaptive ? n_pixels : 0);
 
     int tiles_x = (rs.width + kTile - 1) / kTile, tiles_y = (rs.height + kTile - 1) / kTile;
     int n_tiles = tiles_x * tiles_y;
@@ -167,7 +233,6 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     std::atomic<bool> stopped{false}, pause{false};
     std::atomic<uint64_t> round_samples{0};
     double cpu0 = process_cpu_seconds();
-    float& floor = st.floor;
     using Clock = std::chrono::steady_clock;
     Clock::time_point last_checkpoint = Clock::now();
     const auto checkpoint_interval = std::chrono::duration<double>(opt.checkpoint_interval_s);
@@ -287,38 +352,25 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
         const bool last = round + 1 == ends.size() || stopped;
         if (adaptive && !last) {
             if (round == 0) {
-                // The brightness floor: 10 % of the mean pixel (a serial sum, so the same
-                // whatever the thread count).
+                // The image's mean pixel brightness (a serial sum, so the same whatever the
+                // thread count), the scale of both metrics.
                 double total = 0;
                 for (const PixelSums& p : sums)
                     total += double((p.L.x + p.L.y + p.L.z) / float(p.n));
-                floor = float(0.1 * total / double(n_pixels));
-                floor = std::max(floor, 1e-8f);
+                st.brightness = std::max(float(total / double(n_pixels)), 1e-8f);
             }
-            tbb::parallel_for(size_t(0), n_pixels, [&](size_t i) {
-                error[i] = active[i] ? relative_error(sums[i], floor) : 0.0f;
-            });
-            // A pixel goes on while it or a neighbour is above the threshold.
+            if (rs.noise_metric == NoiseMetric::Pixel)
+                mark_stopping_pixel_metric(sums, 0.1f * st.brightness, rs.noise_threshold, rs.width,
+                                           rs.height, active, error);
+            else
+                mark_stopping_image_metric(sums, st.brightness / 3.0f, rs.noise_threshold, rs.width,
+                                           rs.height, active, error, sigma);
             uint64_t skipped = 0;
-            for (int y = 0; y < rs.height; ++y)
-                for (int x = 0; x < rs.width; ++x) {
-                    size_t i = size_t(y) * rs.width + x;
-                    if (!active[i]) continue;
-                    bool go_on = false;
-                    for (int dy = -1; dy <= 1 && !go_on; ++dy)
-                        for (int dx = -1; dx <= 1 && !go_on; ++dx) {
-                            int xx = x + dx, yy = y + dy;
-                            if (xx < 0 || yy < 0 || xx >= rs.width || yy >= rs.height) continue;
-                            size_t j = size_t(yy) * rs.width + xx;
-                            go_on = active[j] && error[j] >= rs.noise_threshold;
-                        }
-                    if (!go_on) {
-                        active[i] = 2;  // stops after this round (set to 0 below)
-                        skipped += uint64_t(rs.spp - end);
-                    }
-                }
             for (uint8_t& a : active)
-                if (a == 2) a = 0;
+                if (a == 2) {
+                    a = 0;
+                    skipped += uint64_t(rs.spp - end);
+                }
             progress.advance(skipped, 0);
         }
         if (opt.on_round || last) {

@@ -7,12 +7,19 @@
 // (RenderSettings::noise_threshold > 0) and progressive rendering (a time limit, a per-round
 // callback) take the samples in rounds of multiples of 16 (one camera packet), so the same
 // pixel gets the same packets either way: a threshold of 0 gives the plain render bit for bit.
-// After each round every pixel's relative error is estimated from its even and odd samples
-// (two interleaved half buffers, as Cycles' adaptive sampler does): err = Σc |even − odd| /
-// (2 max(Σc mean, floor)), floor = 10 % of the first round's mean pixel brightness, so black
-// pixels do not soak up samples. A pixel stops when it and its 8 neighbours are below the
-// threshold; decisions are made between rounds, from the pixels' own sums, so they too do not
-// depend on the thread count.
+// After each round every pixel's noise is estimated from its even and odd samples (two
+// interleaved half buffers, as Cycles' adaptive sampler does), and RenderSettings::noise_metric
+// says what the threshold T bounds:
+// - image (default): the image's RMS error relative to its mean brightness mu. Each pixel
+//   takes n_i ∝ sigma_i samples (Neyman allocation, the least summed squared error for the
+//   samples taken), sigma_i its per-sample noise averaged over 3x3 pixels, with the constant
+//   that makes the expected error (T mu)^2 per pixel: a pixel stops once
+//   n_i >= sigma_i sum_j sigma_j / (N (T mu)^2). The metric of `bench/equal_error.py`.
+// - pixel: each pixel's own relative error, err = Σc |even − odd| / (2 max(Σc mean, floor)),
+//   floor = 10 % of mu, so black pixels do not soak up samples; a pixel stops when it and its
+//   8 neighbours are below T. Dark regions end as clean as bright ones, at more samples.
+// Decisions are made between rounds, from the pixels' own sums, so they too do not depend on
+// the thread count.
 //
 // Checkpoints: every pixel's sums hold the whole packets it took, in sample order, and each
 // pass over a round starts every pixel at its own sample count; so a render stopped anywhere

@@ -86,6 +86,12 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         job.render.max_depth = r.get_int("max_depth", 8, 1, 1024);
         job.render.noise_threshold = r.get_float("noise_threshold", 0.0f, 0.0f, 1.0f);
         job.render.min_spp = r.get_int("min_spp", 16, 1, 1 << 20);
+        if (r.has("noise_metric")) {
+            std::string m = r.get_string("noise_metric", "image");
+            if (m != "image" && m != "pixel")
+                throw r.error("noise_metric", "expected \"image\" or \"pixel\", got \"" + m + "\"");
+            job.render.noise_metric = m == "pixel" ? NoiseMetric::Pixel : NoiseMetric::Image;
+        }
         r.check_unused();
     }
     if (top.has("integrator"))

@@ -20,13 +20,20 @@
 
 namespace blanch {
 
+/// What adaptive sampling equalises (renders/render_image.h). Image: the image's RMS error
+/// relative to its mean brightness, with each pixel's samples in proportion to its noise
+/// (Neyman allocation: the least error for the samples taken). Pixel: each pixel's own relative
+/// error, as Cycles does (dark regions as clean as bright ones, at more samples).
+enum class NoiseMetric { Image, Pixel };
+
 struct RenderSettings {
     int width = 512, height = 512;
     int spp = 64;
     uint32_t seed = 0;
     int max_depth = 8;
     float noise_threshold = 0;  // adaptive sampling's relative error target; 0: every pixel spp
-    int min_spp = 16;           // samples every pixel takes before adaptive sampling may stop it
+    NoiseMetric noise_metric = NoiseMetric::Image;  // what the threshold measures
+    int min_spp = 16;  // samples every pixel takes before adaptive sampling may stop it
     IntegratorSettings integrator;  // the job's "integrator" block
 };
 

@@ -1,8 +1,9 @@
 // Adaptive and progressive sampling (renders/render_image.h): rounds reproduce the plain
-// render bit for bit, flat background stops at min_spp, the samples AOV counts what was taken,
-// the result is unbiased against the fixed-spp render (per-pixel t-test over independent
-// renders), decisions do not depend on the thread count, and a time limit or a cancel stops
-// with a valid film. Through the binary: --time-limit and SIGINT.
+// render bit for bit; with either noise metric, flat background stops at min_spp, the samples
+// AOV counts what was taken, the result is unbiased against the fixed-spp render (per-pixel
+// t-test over independent renders) and decisions do not depend on the thread count; the image
+// metric reaches the RMS error it is asked for, against a converged reference; a time limit or a
+// cancel stops with a valid film. Through the binary: --time-limit and SIGINT.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,8 +28,10 @@ Scene sphere_scene() {
     return lit_sphere_scene(kW, kH, 0.2f);
 }
 
-RenderSettings settings(int spp, uint32_t seed, float threshold = 0) {
+RenderSettings settings(int spp, uint32_t seed, float threshold = 0,
+                        NoiseMetric metric = NoiseMetric::Image) {
     RenderSettings rs;
+    rs.noise_metric = metric;
     rs.width = kW;
     rs.height = kH;
     rs.spp = spp;
@@ -51,7 +54,29 @@ float at(const Image& film, int c, size_t p) {
     return film.pixels[p * film.channels + size_t(c)];
 }
 
+// Thresholds of about the same effect on the sphere scene for the two metrics.
+struct MetricCase {
+    NoiseMetric metric;
+    float threshold;
+};
+
+std::string metric_name(const ::testing::TestParamInfo<MetricCase>& info) {
+    return info.param.metric == NoiseMetric::Pixel ? "Pixel" : "Image";
+}
+
+class AdaptiveMetric : public ::testing::TestWithParam<MetricCase> {
+  protected:
+    RenderSettings adaptive(int spp, uint32_t seed, float scale = 1) const {
+        return settings(spp, seed, GetParam().threshold * scale, GetParam().metric);
+    }
+};
+
 }  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Metrics, AdaptiveMetric,
+                         ::testing::Values(MetricCase{NoiseMetric::Image, 0.02f},
+                                           MetricCase{NoiseMetric::Pixel, 0.02f}),
+                         metric_name);
 
 TEST(Adaptive, RoundEndsAreMultiplesOf16EndingAtSpp) {
     EXPECT_EQ(round_ends(100, false, 16), std::vector<int>{100});
@@ -88,9 +113,9 @@ TEST(Adaptive, RoundsReproduceThePlainRenderBitForBit) {
     EXPECT_EQ(0, std::memcmp(plain.pixels.data(), t.pixels.data(), plain.pixels.size() * 4));
 }
 
-TEST(Adaptive, FlatBackgroundStopsAtMinSppAndTheSamplesLayerCountsWhatWasTaken) {
+TEST_P(AdaptiveMetric, FlatBackgroundStopsAtMinSppAndTheSamplesLayerCountsWhatWasTaken) {
     Scene s = sphere_scene();
-    RenderSettings rs = settings(512, 2, 0.02f);
+    RenderSettings rs = adaptive(512, 2);
     RenderResult r = render(s, rs);
     const Image& f = r.film;
     const int samples = channel(f, "samples"), alpha = channel(f, "A");
@@ -128,13 +153,13 @@ TEST(Adaptive, FlatBackgroundStopsAtMinSppAndTheSamplesLayerCountsWhatWasTaken) 
     for (size_t p = 0; p < size_t(kW) * kH; ++p) EXPECT_EQ(at(plain, samples, p), 32.0f);
 }
 
-TEST(Adaptive, DecisionsDoNotDependOnTheThreadCount) {
+TEST_P(AdaptiveMetric, DecisionsDoNotDependOnTheThreadCount) {
     Scene s = sphere_scene();
     RenderOptions one, two;
     one.threads = 1;
     two.threads = 2;
-    Image a = render(s, settings(256, 9, 0.03f), one).film;
-    Image b = render(s, settings(256, 9, 0.03f), two).film;
+    Image a = render(s, adaptive(256, 9, 1.5f), one).film;
+    Image b = render(s, adaptive(256, 9, 1.5f), two).film;
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
     EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)));
 }
@@ -144,13 +169,13 @@ TEST(Adaptive, DecisionsDoNotDependOnTheThreadCount) {
 // two-sided, about 4.2 at these degrees of freedom) for all but a few pixels, and the image
 // mean of the difference must be zero within 4 standard errors. Stopping on a pixel's own
 // samples is biased in principle; this bounds it below the noise.
-TEST(Adaptive, UnbiasedAgainstTheFixedSppRenderPerPixel) {
+TEST_P(AdaptiveMetric, UnbiasedAgainstTheFixedSppRenderPerPixel) {
     Scene s = sphere_scene();
     constexpr int K = 8;
     const size_t n = size_t(kW) * kH;
     std::vector<double> sa(n), sa2(n), sf(n), sf2(n);
     for (int k = 0; k < K; ++k) {
-        Image a = render(s, settings(128, uint32_t(100 + k), 0.03f)).film;
+        Image a = render(s, adaptive(128, uint32_t(100 + k), 1.5f)).film;
         Image f = render(s, settings(128, uint32_t(200 + k))).film;
         for (size_t p = 0; p < n; ++p) {
             double va = a.pixels[p * a.channels], vf = f.pixels[p * f.channels];
@@ -186,6 +211,46 @@ TEST(Adaptive, UnbiasedAgainstTheFixedSppRenderPerPixel) {
     ASSERT_GT(tested, 300);
     EXPECT_LE(outliers, std::max(3, tested / 200)) << outliers << " of " << tested;
     EXPECT_LT(std::abs(diff_sum), 4 * std::sqrt(diff_var)) << diff_sum;
+}
+
+// The image metric's promise: RMS error over the image at most T x its mean brightness
+// (channel means), when spp does not cap it, against a reference of 4096 spp, for two
+// thresholds well below the error of min_spp samples everywhere, three seeds each. Only at
+// most: the two halves' difference measures the error of half the samples, and the sampler's
+// stratification makes the whole mean better than that (here about 3x below T). And the
+// allocation's constant: at half the threshold the pixels take 4x the samples (n_i ∝ T^-2),
+// and the error falls.
+TEST(Adaptive, ImageMetricStaysWithinTheRmsErrorItIsAskedFor) {
+    Scene s = sphere_scene();
+    Image ref = render(s, settings(4096, 77)).film;
+    const size_t n = size_t(kW) * kH;
+    double mu = 0;
+    for (size_t p = 0; p < n; ++p)
+        for (int c = 0; c < 3; ++c) mu += ref.pixels[p * ref.channels + size_t(c)];
+    mu /= 3.0 * double(n);
+    ASSERT_GT(mu, 0.01);
+    double rel[2] = {0, 0}, spp[2] = {0, 0};
+    const float thresholds[2] = {0.006f, 0.003f};
+    for (int i = 0; i < 2; ++i) {
+        const float t = thresholds[i];
+        double mse = 0;
+        constexpr int kSeeds = 3;
+        for (int k = 0; k < kSeeds; ++k) {
+            RenderResult r = render(s, settings(1 << 16, uint32_t(10 + k), t));
+            spp[i] += r.stats.mean_spp() / kSeeds;
+            for (size_t p = 0; p < n; ++p)
+                for (int c = 0; c < 3; ++c) {
+                    double d = double(r.film.pixels[p * r.film.channels + size_t(c)]) -
+                               ref.pixels[p * ref.channels + size_t(c)];
+                    mse += d * d / (3.0 * double(n) * kSeeds);
+                }
+        }
+        rel[i] = std::sqrt(mse) / mu;
+        EXPECT_LT(rel[i], t) << "T " << t << " mean spp " << spp[i];
+    }
+    EXPECT_GT(spp[1] / spp[0], 3.0) << spp[0] << " -> " << spp[1];
+    EXPECT_LT(spp[1] / spp[0], 5.0) << spp[0] << " -> " << spp[1];
+    EXPECT_LT(rel[1], 0.75 * rel[0]);
 }
 
 TEST(Adaptive, ATimeLimitOrACancelStopsWithAValidFilm) {

@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 TEST(BadCli, NegativeSppSeedAndThreadsAreRefused) {
     const std::string out = (blanch::testing::scratch_dir("bad_cli") / "out.exr").string();
-    for (const char* args : {"--spp -1", "--spp 0", "--seed -1", "--threads -1"}) {
+    for (const char* args : {"--spp -1", "--spp 0", "--seed -1", "--threads -1",
+                             "--noise-threshold 2", "--noise-metric rgb"}) {
         auto r =
             blanch::testing::run_blanch(std::string("render -q --res 4x4 ") + args + " -o " + out);
         EXPECT_EQ(r.code, 2) << args << ": " << r.err;

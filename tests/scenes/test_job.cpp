@@ -89,6 +89,17 @@ TEST(Job, BadValuesAreRejected) {
     error_of(R"([1, 2])");
 }
 
+TEST(Job, NoiseMetricIsImageByDefaultPixelOnRequestAndNothingElse) {
+    EXPECT_EQ(parse_job(R"({"scene": "a.glb"})", "j.json", "").render.noise_metric,
+              NoiseMetric::Image);
+    Job p = parse_job(R"({"scene": "a.glb", "render": {"noise_metric": "pixel"}})", "j.json", "");
+    EXPECT_EQ(p.render.noise_metric, NoiseMetric::Pixel);
+    InputError e = error_of("{\"scene\": \"a.glb\",\n \"render\": {\"noise_metric\": \"rgb\"}}");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("noise_metric"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("rgb"), std::string::npos);
+}
+
 TEST(Job, MissingFileIsAnInputErrorNamingIt) {
     try {
         load_job("/nonexistent/job.json");
