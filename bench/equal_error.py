@@ -62,6 +62,10 @@ def parse_args():
                     help="blanch arguments for the measured renders only, not the reference "
                          "(e.g. --measure-arg=--noise-threshold=0.02: adaptive sampling judged "
                          "against the fixed-spp reference)")
+    ap.add_argument("--cycles-measure-arg", action="append", default=[],
+                    help="cycles_scene.py arguments for the measured renders only (e.g. "
+                         "--cycles-measure-arg=--adaptive=0.01: Cycles' adaptive sampling at "
+                         "Blender's default threshold, against its fixed-spp reference)")
     ap.add_argument("--blanch", default=None, help="blanch binary (default build/blanch)")
     ap.add_argument("--out", default=os.path.join(ROOT, "renders", "out", "equal_error"))
     ap.add_argument("--json", default=None, help="also write the figures as JSON")
@@ -142,6 +146,8 @@ class Cycles:
                os.path.join(ROOT, "bench", "cycles_scene.py"), "--", "--job", self.a.job,
                "--spp", str(spp), "--seed", str(seed), "--threads", str(self.a.threads),
                "--out", out[:-4] + ".png", "--exr", out, "--json", js] + self.a.cycles_arg
+        if not reference:
+            cmd += self.a.cycles_measure_arg
         if self.a.res:
             cmd += ["--res", self.a.res]
         run(cmd, out + ".log")
