@@ -2,11 +2,19 @@
 // filters the force, and notes that filtering the PCA coordinates "would make more sense"),
 // with separate time constants for blanching and refill, since blood leaves a pressed
 // capillary bed faster than it returns:
-//   y <- y* + (y − y*) exp(−dt / τ),  τ = tau_blanch_s while |y*| > |y| (more blood moved
-//   away: blanching), else tau_refill_s (refill),
+//   y <- y* + (y − y*) exp(−dt / τ),  τ = tau_blanch_s while y*·(y* − y) > 0, else
+//   tau_refill_s,
 // per finger over the trace's records, y* the model's coefficients at the record's contact
-// state, starting from the first record's. A step up from rest gives y*(1 − exp(−t/τ_b)); a
-// step down to rest gives y₀ exp(−t/τ_r), exactly, at any record rate.
+// state, starting from the first record's. The coefficients are coordinates of Δq in an
+// orthonormal basis, so y*·(y* − y) > 0 says that the change still to come carries Δq further
+// out along the target's own pattern (more blood moved away: blanching); otherwise the state
+// falls back toward rest along it (refill). Along an approach to a fixed target, y* − y only
+// shrinks by exp(−dt/τ), so the test's sign never changes: every step between two contact
+// states, not only from and to rest, is one exponential with one τ. (Comparing |y*| with |y|
+// can flip midway, e.g. from side whitening to distal whitening of smaller norm; choosing τ
+// per component would depend on the PCA basis and make the displayed Δq leave the straight
+// line between the two patterns.) A step up from rest gives y*(1 − exp(−t/τ_b)); a step down
+// to rest gives y₀ exp(−t/τ_r), exactly, at any record rate.
 // Values (docs/traces.md, "The viscosity filter"):
 //   tau_blanch_s = 0.195 s: the paper's blend, 0.95 of the previous value per 10 ms step
 //                 (−0.01 s / ln 0.95), which the paper tuned so contact spikes do not flash;
@@ -38,9 +46,9 @@ using FingerModelCoefficients = std::array<std::array<double, kComponents>, kFin
 inline std::array<double, kComponents> coefficient_filter_step(
     const std::array<double, kComponents>& y, const std::array<double, kComponents>& target,
     double dt_s, const CoefficientFilterSettings& s = {}) {
-    double ny = 0, nt = 0;
-    for (int k = 0; k < kComponents; ++k) ny += y[k] * y[k], nt += target[k] * target[k];
-    const double tau = nt > ny ? s.tau_blanch_s : s.tau_refill_s;
+    double outward = 0;  // y*·(y* − y)
+    for (int k = 0; k < kComponents; ++k) outward += target[k] * (target[k] - y[k]);
+    const double tau = outward > 0 ? s.tau_blanch_s : s.tau_refill_s;
     const double keep = std::exp(-dt_s / tau);
     std::array<double, kComponents> out{};
     for (int k = 0; k < kComponents; ++k) out[k] = target[k] + (y[k] - target[k]) * keep;

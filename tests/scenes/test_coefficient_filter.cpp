@@ -1,6 +1,8 @@
 // The asymmetric viscosity filter on PCA coordinates (issue 14): a step up from rest follows
 // y*(1 − exp(−t/τ_blanch)) and a step down to rest y₀ exp(−t/τ_refill), at every record and
-// at any record rate; refill is slower than blanching.
+// at any record rate; refill is slower than blanching; a step between two pressed states is
+// one exponential too (the state moves on the straight line between them with one τ), even
+// where the coefficient vector's norm falls on the way to a target that blanches more.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,4 +71,44 @@ TEST(CoefficientFilter, RefillIsSlowerThanBlanchingAndTheTimesAreTheDocumentedOn
     EXPECT_NEAR(up[0], kPressed[0] * (1 - std::exp(-1.0)), 1e-12);
     auto down = coefficient_filter_step(kPressed, {}, 0.1, s);
     EXPECT_NEAR(down[0], kPressed[0] * std::exp(-0.1), 1e-12);
+}
+
+namespace {
+
+/// Checks that the middle finger's filtered coefficients are after + (before − after)
+/// exp(−t/τ) at every record, at several rates.
+void expect_one_exponential(const std::array<double, kComponents>& before,
+                            const std::array<double, kComponents>& after, double tau_s) {
+    for (double rate : {100.0, 37.0}) {
+        std::vector<double> t;
+        auto y = filter_coefficients(step(rate, 2.0, before, after, &t), t);
+        for (size_t i = 0; i < t.size(); ++i)
+            for (int k = 0; k < kComponents; ++k) {
+                double expected = after[k] + (before[k] - after[k]) * std::exp(-t[i] / tau_s);
+                EXPECT_NEAR(y[i][2][k], expected, 1e-12)
+                    << rate << " Hz, t = " << t[i] << ", component " << k;
+            }
+    }
+}
+
+}  // namespace
+
+TEST(CoefficientFilter, EveryStepBetweenPressedStatesIsOneExponential) {
+    // Harder in the same pattern: blanching; lighter: refill.
+    std::array<double, kComponents> lighter{}, harder{};
+    for (int k = 0; k < kComponents; ++k)
+        lighter[k] = 0.4 * kPressed[k], harder[k] = 1.6 * kPressed[k];
+    expect_one_exponential(kPressed, harder, kTauBlanchS);
+    expect_one_exponential(kPressed, lighter, kTauRefillS);
+    // From mostly the second pattern (say, the sides whitened) to mostly the first (the distal
+    // nail bed) with a smaller norm: the change to come still carries Δq further out along the
+    // target's pattern, so it blanches, with one τ all the way (comparing the norms started it
+    // as refill and switched to blanching midway, a kink in every component).
+    const std::array<double, kComponents> side = {0.5, 2.4, 0.0, 0.0},
+                                          distal = {2.0, 0.3, 0.1, 0.0};
+    double n_side = 0, n_distal = 0;
+    for (int k = 0; k < kComponents; ++k)
+        n_side += side[k] * side[k], n_distal += distal[k] * distal[k];
+    ASSERT_LT(n_distal, n_side);
+    expect_one_exponential(side, distal, kTauBlanchS);
 }
