@@ -31,6 +31,9 @@ Vec3 mean(const std::vector<Vec3>& v) {
     return v.empty() ? s : s / float(v.size());
 }
 
+/// How far the side view turns from the finger row toward the fingers' nails.
+constexpr float kSideTurnDeg = 25.0f;
+
 Vec3 orthogonal(Vec3 v, Vec3 d) {
     Vec3 r = v - d * dot(v, d);
     return length(r) > 1e-6f ? normalize(r) : Vec3(0);
@@ -83,6 +86,17 @@ CameraParams grasp_camera(CameraPreset preset, const GraspPoints& g, int width, 
         // pose's second and fifth tips), the backs of the fingers up.
         Vec3 row = g.tips.size() >= 5 ? g.tips[1] - g.tips[4] : Vec3(0);
         toward_eye = length(row) > 0 ? normalize(row) : nail;
+        // Turned toward the fingers' nails (away from the face they press) by kSideTurnDeg:
+        // looking straight along the row, the object's near end stands in front of the pads
+        // it lies between (its faces are seen from inside), and hid the fingertips.
+        Vec3 finger_nails(0);
+        for (size_t i = 0; i < g.nails.size(); ++i)
+            if (i % 5 != 0) finger_nails += g.nails[i];
+        Vec3 side = orthogonal(finger_nails, toward_eye);
+        if (length(side) > 0) {
+            const float a = kSideTurnDeg * kPi / 180.0f;
+            toward_eye = normalize(toward_eye * std::cos(a) + side * std::sin(a));
+        }
         up = orthogonal(nail, toward_eye);
     }
     if (length(up) == 0) up = orthogonal(Vec3(0, 1, 0), toward_eye);

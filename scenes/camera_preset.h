@@ -3,7 +3,8 @@
 // (and, for the side view, the held object), computed from the skeleton's tip joints, so a job
 // need not know where a simulation put the hand. "grasp-nails" looks at the distal phalanges'
 // backs from beyond the fingertips, a close-up of the tips; "grasp-side" looks along the row of
-// fingertips from the index side, the thumb and the fingers pinching the object in profile. The
+// fingertips from the index side, turned 25° toward the fingers' nails so that the fingers
+// pressing the object are in front of it (the thumb, on its far side, is behind it). The
 // distance is the smallest that keeps every framed point inside a margin of the image.
 #pragma once
 #include <optional>

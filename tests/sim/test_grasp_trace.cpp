@@ -1,6 +1,7 @@
 // Issue 14, Part A: the simulated grasp, rendered. The log round-trips the held object's shape
 // and pose; a rendered trace frame shows the object where the simulation put it (its centre
-// projected by the frame's camera lands among object-ID pixels); the grip controller tracks
+// projected by the frame's camera lands among object-ID pixels), and the side view's object
+// hides none of the pressing fingertips; the grip controller tracks
 // each pressing digit's target on the plateau (drop-test box at constant grip, and the
 // grip-ramp scenario, whose peaks come with the ramp, not the release).
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include "scenes/camera_preset.h"
 #include "scenes/force_trace.h"
 #include "scenes/scene.h"
+#include "scenes/viscosity_filter.h"
 #include "sim/log_writer.h"
 #include "sim/scenario.h"
 #include "sim/simulate.h"
@@ -149,6 +151,70 @@ TEST(SimGrasp, RenderedFrameShowsTheObjectWhereTheSimulationPutIt) {
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) ASSERT_NE(img.at(x, y, id), float(kIdObject));
     fs::remove_all(dir);
+}
+
+namespace {
+
+/// Whether the segment from `from` to `to` passes through the object's box (its local frame:
+/// centred, axes the pose's rotation, half extents h) before reaching `to`.
+bool segment_hits_box(Vec3 from, Vec3 to, const ObjectPose& pose, Vec3 h) {
+    const Quat inv = pose.rotation.conjugate();
+    const Vec3 o = inv.rotate(from - pose.position_m), d = inv.rotate(to - from);
+    float t0 = 0, t1 = 1;
+    for (int k = 0; k < 3; ++k) {
+        if (std::abs(d[k]) < 1e-12f) {
+            if (std::abs(o[k]) > h[k]) return false;
+            continue;
+        }
+        float a = (-h[k] - o[k]) / d[k], b = (h[k] - o[k]) / d[k];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST(SimGrasp, SideViewSeesEveryPressingFingertipInFrontOfTheObject) {
+    // Looking straight along the finger row, the block's near end stood between the camera
+    // and the pads it lies between (its faces seen from inside) and hid the fingertips
+    // (README's side sheet); turned toward the fingers' nails, the fingers are in front of
+    // it. The line of sight to the last three quarters of each finger's distal phalanx, at
+    // every frame of the grip-ramp sequence, misses the block (the thumb, on its far side
+    // from this view, may pass behind it).
+    SimResult r = simulate(scenario("grip-ramp.json"), hand_asset());
+    ForceTrace t = parse_trace(trace_text(r), "sim.jsonl", joint_names(hand_asset()));
+    Pose rest;
+    for (const std::string& j : trace_joint_names(t))
+        rest[j] = joint_rest_rotation(hand_asset(), j);
+    std::vector<TraceFrame> frames = sample_trace(t, filter_forces(t), 2, rest);
+    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
+    job.camera.reset();
+    job.camera_preset = CameraPreset::GraspSide;
+    auto cam = trace_camera(job, hand_asset(), frames, t);
+    ASSERT_TRUE(cam.has_value());
+    ASSERT_TRUE(t.object.has_value());
+    const Vec3 h = half_extents_m(*t.object);
+    int checked = 0;
+    for (const TraceFrame& f : frames) {
+        ASSERT_TRUE(f.object_pose.has_value());
+        std::vector<Mat4> world = joint_world_transforms(hand_asset(), f.pose);
+        for (const char* digit : {"index-finger", "middle-finger", "ring-finger"}) {
+            const std::string d = digit;
+            Vec3 a = world[size_t(joint_index(hand_asset(), d + "-phalanx-distal"))]
+                         .translation_part(),
+                 b = world[size_t(joint_index(hand_asset(), d + "-tip"))].translation_part();
+            for (float u : {0.25f, 0.5f, 0.75f, 1.0f}) {
+                EXPECT_FALSE(segment_hits_box(cam->from, a + (b - a) * u, *f.object_pose, h))
+                    << "frame " << f.number << " (" << f.time_s << " s): the " << digit << " at "
+                    << u << " of its distal phalanx is behind the object";
+                ++checked;
+            }
+        }
+    }
+    EXPECT_EQ(checked, int(frames.size()) * 12);
 }
 
 namespace {
