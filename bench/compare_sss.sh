@@ -8,7 +8,8 @@
 # Defaults: bench/skin_job.json (bench/default_job.json's scene, camera and lights with blanch's
 # skin material at zero force, so its albedo is the baked base texture), 64 spp, 512x512,
 # 2 threads, 2 runs, fastest run of each of the four renders kept. Each run alternates
-# blanch shader, Cycles Subsurface 0, blanch subsurface, Cycles Subsurface 1 (RANDOM_WALK).
+# blanch shader, Cycles Subsurface 0, blanch subsurface, Cycles Subsurface 1 (random walk:
+# RANDOM_WALK_FIXED_RADIUS at Radius 4 pi mfp, blanch's medium; see cycles_scene.py).
 # Cycles reads the same albedo: `blanch bake JOB` writes base.exr, which cycles_scene.py maps
 # through the glTF UVs (--albedo-texture). Unless --no-default-job, each run also times blanch
 # shader vs subsurface on the built-in default job (`blanch render` with no JOB: closer camera,

@@ -4,7 +4,8 @@ Run:
   blender -b --factory-startup --python bench/cycles_scene.py -- \
       (--job JOB.json | --default) [--spp N] [--res WxH] [--threads N] \
       --out OUT.png [--json RESULT.json] [--normals limit|mesh] \
-      [--material diffuse|skin] [--sss 0|1] [--albedo R,G,B | --albedo-texture IMG] \
+      [--material diffuse|skin] [--sss 0|1] [--sss-method fixed|adjusted] \
+      [--albedo R,G,B | --albedo-texture IMG] \
       [--mfp-mm R,G,B] [--roughness X] [--ior X]
 
 --default reads bench/default_job.json (the same text as blanch's built-in job).
@@ -46,9 +47,13 @@ How blanch's scene maps to Blender (see docs/performance.md, "Peer comparison: C
   ("shader" mode) or a random walk ("subsurface" mode) under a rough dielectric coat. Cycles gets
   a Principled BSDF (GGX), Base Color = Subsurface Color = the albedo (--albedo R,G,B uniform, or
   --albedo-texture IMG through the glTF UVs: blanch bake's linear base.exr, the albedo blanch's
-  skin shows at zero force), Subsurface = --sss (0: Principled diffuse; 1: RANDOM_WALK, which
-  in 3.4 inverts the albedo with d'Eon's fit and sigma_t = 1 / radius, as blanch),
-  Subsurface Radius = mfp in metres (--mfp-mm, default the job's mfp_mm or 1.0, 0.35, 0.2),
+  skin shows at zero force), Subsurface = --sss (0: Principled diffuse; 1: random walk with
+  --sss-method fixed, the default: RANDOM_WALK_FIXED_RADIUS, which in 3.4 inverts the albedo
+  with a fit equal to d'Eon's for isotropic scattering and takes sigma_t = 4 pi / radius, so
+  Subsurface Radius = 4 pi mfp gives sigma_t = 1 / mfp, as blanch; --sss-method adjusted:
+  RANDOM_WALK with Radius = mfp, which 3.4 rescales per channel by sqrt(3 (1 - alpha')) from
+  the albedo, for skin a nearly grey medium several times shorter), mfp from --mfp-mm (default
+  the job's mfp_mm or 1.0, 0.35, 0.2 mm),
   Subsurface IOR = IOR = ior (1.4), Roughness = roughness (0.45; both alpha = roughness^2),
   Specular = F0 / 0.08 with F0 = ((ior - 1) / (ior + 1))^2 (0.35 for 1.4: Principled's
   dielectric specular ignores its IOR input), tints, sheen, clearcoat 0. Not identical: blanch
@@ -110,6 +115,9 @@ def parse_args():
     alb.add_argument("--albedo", help="skin: uniform linear albedo R,G,B")
     alb.add_argument("--albedo-texture", help="skin: linear albedo image on the glTF UVs "
                                               "(blanch bake's base.exr)")
+    ap.add_argument("--sss-method", choices=("fixed", "adjusted"), default="fixed",
+                    help="skin: fixed (RANDOM_WALK_FIXED_RADIUS, sigma_t = 1/mfp as blanch; "
+                         "default) or adjusted (RANDOM_WALK, radius rescaled from the albedo)")
     ap.add_argument("--mfp-mm", help="skin: mean free path R,G,B in mm (default: job or 1,0.35,0.2)")
     ap.add_argument("--roughness", type=float, help="skin: coat roughness (default: job or 0.45)")
     ap.add_argument("--ior", type=float, help="skin: coat IOR (default: job or 1.4)")
@@ -345,9 +353,16 @@ def set_skin_material(spec, meshes, args):
     m, nt, out = new_node_material("blanch_skin")
     p = nt.nodes.new("ShaderNodeBsdfPrincipled")
     p.distribution = "GGX"
-    p.subsurface_method = "RANDOM_WALK"
+    # RANDOM_WALK_FIXED_RADIUS: Cycles 3.4 divides the radius by 4 pi (bssrdf_setup_radius) and
+    # takes sigma_t = 1 / radius, so radius = 4 pi mfp gives blanch's medium. RANDOM_WALK (the
+    # UI default) instead scales each channel's radius by sqrt(3 (1 - alpha')) from the albedo
+    # (its skin-like "scattering distance"): for the skin's median base colour (0.12, 0.29,
+    # 0.40) x mfp, a nearly grey medium, not blanch's walk (--sss-method adjusted).
+    p.subsurface_method = ("RANDOM_WALK_FIXED_RADIUS" if args.sss_method == "fixed"
+                           else "RANDOM_WALK")
+    radius_scale = 4.0 * math.pi if args.sss_method == "fixed" else 1.0
     info = {"type": "principled", "subsurface": sss, "subsurface_method": p.subsurface_method,
-            "mfp_mm": mfp_mm, "roughness": rough, "ior": ior, "f0": f0, "specular": f0 / 0.08}
+            "mfp_mm": mfp_mm, "sss_method": args.sss_method, "roughness": rough, "ior": ior, "f0": f0, "specular": f0 / 0.08}
     if args.albedo_texture:
         img = bpy.data.images.load(os.path.abspath(args.albedo_texture), check_existing=True)
         img.colorspace_settings.name = "Linear" if img.is_float else "sRGB"
@@ -369,7 +384,7 @@ def set_skin_material(spec, meshes, args):
         p.inputs["Subsurface Color"].default_value = (albedo[0], albedo[1], albedo[2], 1.0)
         info["albedo"] = albedo
     p.inputs["Subsurface"].default_value = float(sss)
-    p.inputs["Subsurface Radius"].default_value = [x * 1e-3 for x in mfp_mm]  # metres
+    p.inputs["Subsurface Radius"].default_value = [x * 1e-3 * radius_scale for x in mfp_mm]  # m
     p.inputs["Subsurface IOR"].default_value = ior
     p.inputs["Subsurface Anisotropy"].default_value = 0.0  # isotropic, as blanch's walk
     p.inputs["Metallic"].default_value = 0.0

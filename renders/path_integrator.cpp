@@ -160,7 +160,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             // A transmission enters the medium the entry lobe names; no other BxDF transmits.
             const auto* entry = std::get_if<SubsurfaceEntryBxDF>(&bxdf);
             if (!entry) break;
-            Pcg32 rng(sampler.get_seed());
+            WalkRandom rng = WalkRandom::from_sampler(sampler);
             WalkEntry we{hit.p, hit.ng, wi_world, hit.prim};
             Rgb walk_albedo = entry->albedo;
             if (entry->thin_part_calibration)

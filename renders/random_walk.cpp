@@ -114,6 +114,16 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
 std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
                                       Rgb sigma_t, Pcg32& rng, const WalkSettings& settings,
                                       WalkStats* stats) {
+    WalkRandom rnd(0);
+    rnd.pcg() = rng;
+    auto r = random_walk(scene, entry, sigma_s, sigma_t, rnd, settings, stats);
+    rng = rnd.pcg();
+    return r;
+}
+
+std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
+                                      Rgb sigma_t, WalkRandom& rng, const WalkSettings& settings,
+                                      WalkStats* stats) {
     const float guided_fraction = settings.guided_fraction;
     const float roulette_below = settings.roulette_below;
     const int max_bounces = settings.max_bounces;
@@ -183,9 +193,9 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             count(stats, &WalkStats::absorbed);
             return std::nullopt;
         }
-        int c = pick_channel(pdf, rng.next_float());
+        int c = pick_channel(pdf, rng.next());
         // 1 − u ∈ (0, 1], so the log is finite; σt_c = 0 gives t = ∞, a certain exit.
-        float t = -std::log(1.0f - rng.next_float()) / (sigma_t[c] * stretch);
+        float t = -std::log(1.0f - rng.next()) / (sigma_t[c] * stretch);
         // Flights trace only as far as the sampled distance (plus a float-error margin): most
         // end inside it, and a short ray is far cheaper than a closest hit over the whole mesh.
         // From the skin layer the traced ray is displaced by Δ, so it is traced to the end.
@@ -264,7 +274,7 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
         float m = max_component(throughput);
         if (m < roulette_below) {
             float survive = m / roulette_below;
-            if (!(survive > 0) || rng.next_float() >= survive) {
+            if (!(survive > 0) || rng.stream() >= survive) {
                 count(stats, &WalkStats::absorbed);
                 return std::nullopt;
             }
@@ -305,9 +315,12 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             float depth = std::min(std::max(dot(x - entry_p, -n), 0.0f), opposite);
             backward = 1 / (1 + std::exp((opposite - 2 * depth) / diffusion_length));
         }
-        bool guided = rng.next_float() < guided_fraction;
-        bool to_back = guided && backward > 0 && rng.next_float() < backward;
-        Vec2 u(rng.next_float(), rng.next_float());
+        // Every draw is taken whether used or not: a fixed order keeps each stratified
+        // dimension (WalkRandom) to one role.
+        bool guided = rng.next() < guided_fraction;
+        bool to_back = rng.next() < backward && guided;
+        float u0 = rng.next();
+        Vec2 u(u0, rng.next());
         float mu;
         if (guided) {
             mu = sample_dwivedi_cosine(nu0, log_term, u.x);

@@ -17,6 +17,7 @@
 
 #include "core/embree_scene.h"
 #include "core/hash.h"
+#include "core/sampler.h"
 #include "core/vec.h"
 #include "scenes/walk_settings.h"
 
@@ -57,13 +58,52 @@ struct WalkEntry {
     static constexpr uint32_t kNoPrim = ~0u;
 };
 
+/// The walk's random numbers, in the fixed order it draws them: per flight the channel and the
+/// distance; per scattering event the strategy (classical or guided), forward or backward, and
+/// two for the direction, all drawn whether used or not; Russian roulette draws from the
+/// stream only. The first kStratified come from the caller's stratified sampler (from_sampler:
+/// the first three flights' channels and distances and the first two scattering directions, in
+/// 2D pairs), the rest from a Pcg32 stream. Stratifying the first flight's channel and distance
+/// across a pixel's samples is what matters: the walk's chromatic noise starts there
+/// (docs/performance.md, "Subsurface skin against Cycles' random walk").
+class WalkRandom {
+  public:
+    static constexpr int kStratified = 14;
+    /// All draws from the stream.
+    explicit WalkRandom(uint64_t seed) : rng_(seed) {}
+    /// The first kStratified draws from the sampler's next kStratified / 2 2D dimensions (it
+    /// always advances by as many), the rest from a stream seeded by its next dimension.
+    static WalkRandom from_sampler(Sampler& sampler) {
+        WalkRandom r(sampler.get_seed());
+        for (int k = 0; k < kStratified; k += 2) {
+            Vec2 u = sampler.get_2d();
+            r.stratified_[k] = u.x;
+            r.stratified_[k + 1] = u.y;
+        }
+        r.count_ = kStratified;
+        return r;
+    }
+    float next() { return next_ < count_ ? stratified_[next_++] : rng_.next_float(); }
+    float stream() { return rng_.next_float(); }
+    Pcg32& pcg() { return rng_; }
+
+  private:
+    float stratified_[kStratified] = {};
+    int count_ = 0, next_ = 0;
+    Pcg32 rng_;
+};
+
 /// Walks from entry.p along entry.dir_inside. sigma_s, sigma_t per metre per channel. A surface
 /// reached from inside is an exit if it is wound as the entry triangle is, seen from the
 /// medium (a mesh wound inside out walks the same); reaching one from outside means the walk
 /// started outside (a convex edge under a grazing entry) or slipped through a hole, and ends
 /// it as a leak. Returns nullopt when the walk is absorbed, runs out of bounces or leaks; all
-/// randomness comes from rng (two draws per flight, four or five per scattering event, one
-/// more when Russian roulette applies).
+/// randomness comes from rnd (two draws per flight, four per scattering event, one more when
+/// Russian roulette applies).
+std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
+                                      Rgb sigma_t, WalkRandom& rnd, const WalkSettings& settings,
+                                      WalkStats* stats = nullptr);
+/// The same drawing everything from rng (which it advances).
 std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
                                       Rgb sigma_t, Pcg32& rng, const WalkSettings& settings,
                                       WalkStats* stats = nullptr);

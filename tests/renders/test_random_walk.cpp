@@ -584,6 +584,84 @@ TEST(RandomWalk, DeterministicAndBounceCapCounted) {
     EXPECT_EQ(stats.rejected, 1u);
 }
 
+// WalkRandom (renders/random_walk.h): the first kStratified draws are the sampler's next 2D
+// dimensions in order, after the stream's seed; the rest come from that stream; the sampler
+// always advances by the same number of dimensions.
+TEST(WalkRandom, FirstDrawsComeFromTheSamplerThenTheStream) {
+    Sampler s(16, 3);
+    s.start_pixel_sample(5, 9, 7, 11);
+    Sampler copy = s;
+    WalkRandom rnd = WalkRandom::from_sampler(s);
+    EXPECT_EQ(s.dimension(), 11u + 1u + uint32_t(WalkRandom::kStratified));
+    Pcg32 stream(copy.get_seed());
+    for (int k = 0; k < WalkRandom::kStratified; k += 2) {
+        Vec2 u = copy.get_2d();
+        EXPECT_EQ(rnd.next(), u.x) << k;
+        EXPECT_EQ(rnd.next(), u.y) << k + 1;
+    }
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(rnd.next(), stream.next_float());
+    EXPECT_EQ(rnd.stream(), stream.next_float());  // roulette draws from the stream only
+}
+
+// Walks whose first draws are stratified over a pixel's samples (as the integrator runs them:
+// entry direction and walk from one Sampler) on the thick slab with a chromatic albedo and the
+// skin's chromatic mean free paths. Unbiased: the reflectance of every channel is the exact
+// half-space albedo within four standard errors. Stratified: the variance of 16-sample pixel
+// means is well below that of walks drawing everything from a stream (measured 0.51 of it;
+// the first flight's channel and distance carry most of the chromatic walk's noise).
+// Catches: a stratified dimension used in two roles (correlated draws bias the walk); a draw
+// order that depends on the path, so a dimension's strata land on different decisions.
+TEST(RandomWalk, StratifiedDrawsAreUnbiasedAndReducePixelVariance) {
+    const Rgb A(0.85f, 0.6f, 0.4f);
+    SubsurfaceCoefficients c = coefficients_from_albedo(A, kSkinMfpMm);
+    WalkSettings settings;
+    settings.max_bounces = 4096;
+    const int pixels = 2500, spp = 16;
+    Rgb sum[2], sum2[2], pixel_var[2];
+    for (int mode = 0; mode < 2; ++mode) {
+        Sampler sampler(spp, 17);
+        Rgb mean_sum(0.0f), mean_sum2(0.0f);
+        sum[mode] = sum2[mode] = Rgb(0.0f);
+        for (int px = 0; px < pixels; ++px) {
+            Rgb pixel(0.0f);
+            for (int i = 0; i < spp; ++i) {
+                sampler.start_pixel_sample(uint32_t(px), 0, uint32_t(i));
+                Vec3 local = sample_cosine_hemisphere(sampler.get_2d());
+                Vec3 d = Frame::from_normal(-kUp).to_world(local);
+                WalkRandom rnd =
+                    mode == 1 ? WalkRandom::from_sampler(sampler) : WalkRandom(sampler.get_seed());
+                auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d), c.sigma_s,
+                                     c.sigma_t, rnd, settings);
+                if (!r) continue;
+                pixel += r->weight;
+                sum[mode] += r->weight;
+                sum2[mode] += r->weight * r->weight;
+            }
+            pixel = pixel / float(spp);
+            mean_sum += pixel;
+            mean_sum2 += pixel * pixel;
+        }
+        Rgb m = mean_sum / float(pixels);
+        pixel_var[mode] = mean_sum2 / float(pixels) - m * m;
+    }
+    const float n = float(pixels * spp);
+    for (int k = 0; k < 3; ++k) {
+        double exact = half_space_albedo(single_scattering_albedo_deon(A[k])).diffuse;
+        for (int mode = 0; mode < 2; ++mode) {
+            double mean = sum[mode][k] / n;
+            double sd = standard_error(sum[mode], sum2[mode], n)[k];
+            std::printf("  channel %d %s: R %.4f ± %.4f (exact %.4f), pixel variance %.3e\n", k,
+                        mode ? "stratified" : "stream    ", mean, sd, exact, pixel_var[mode][k]);
+            EXPECT_NEAR(mean, exact, 4 * sd) << "channel " << k << (mode ? " stratified" : "");
+        }
+    }
+    // Over the channels together (the red channel's long walks dominate either way).
+    float ratio = (pixel_var[1].x + pixel_var[1].y + pixel_var[1].z) /
+                  (pixel_var[0].x + pixel_var[0].y + pixel_var[0].z);
+    std::printf("  pixel variance, stratified / stream: %.3f\n", ratio);
+    EXPECT_LT(ratio, 0.8f);
+}
+
 // ---- independent references ----------------------------------------------------------------
 
 // A 1.5 mm slab with a different albedo per channel (optical thickness 1.5, 4.3 and 7.5 in
