@@ -53,9 +53,11 @@ Transmittances transmittances(Rgb sigma_t, float t, float m, bool with_backward)
     return out;
 }
 
-// Channel probabilities ∝ throughput · single-scattering albedo (Cycles' choice: channels
-// that will still carry energy after the next scatter get the samples). Falls back to
-// throughput alone when every channel's albedo is zero, and returns false if nothing is left.
+// Channel probabilities ∝ throughput · weight, the weight the single-scattering albedo
+// (Cycles' choice: channels that will still carry energy after the next scatter get the
+// samples) times (mfp_c / mfp_max)^WalkSettings::channel_mfp_exponent (long channels need
+// their own flights). Falls back to throughput alone when every channel's weight is zero,
+// and returns false if nothing is left.
 bool channel_pdf(Rgb throughput, Rgb albedo, Rgb* pdf) {
     Rgb w;
     for (int i = 0; i < 3; ++i) w[i] = std::abs(throughput[i] * albedo[i]);
@@ -162,8 +164,18 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
             sigma_t_guide = sigma_t[i];
         }
     const float nu0 = dwivedi_nu0(alpha_max);
-    Rgb albedo;  // single-scattering albedo per channel, for the channel probabilities
-    for (int i = 0; i < 3; ++i) albedo[i] = sigma_t[i] > 0 ? sigma_s[i] / sigma_t[i] : 0.0f;
+    // Per channel, the single-scattering albedo weighted by (mfp_c / mfp_max)^exponent: the
+    // channel probabilities' factor beside the throughput (WalkSettings::channel_mfp_exponent).
+    Rgb albedo;
+    float sigma_t_min = 0;  // of the channels with any extinction
+    for (int i = 0; i < 3; ++i)
+        if (sigma_t[i] > 0 && (sigma_t_min == 0 || sigma_t[i] < sigma_t_min))
+            sigma_t_min = sigma_t[i];
+    for (int i = 0; i < 3; ++i) {
+        albedo[i] = sigma_t[i] > 0 ? sigma_s[i] / sigma_t[i] : 0.0f;
+        if (sigma_t[i] > 0 && settings.channel_mfp_exponent != 0)
+            albedo[i] *= std::pow(sigma_t_min / sigma_t[i], settings.channel_mfp_exponent);
+    }
     const float log_term = std::log1p(2 / (nu0 - 1));
     const Frame guide = Frame::from_normal(n);
     // Per flight after the first: the sampling strategies' weights in the MIS sum (each

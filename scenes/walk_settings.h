@@ -18,6 +18,12 @@ struct WalkSettings {
     // in red and −3 % in green and blue (`blanch bench --mode subsurface --walks 1000`).
     float guided_fraction = 0.9f;
     float roulette_below = 0.05f;  // throughput below which Russian roulette starts
+    // Channel probabilities ∝ throughput · single-scattering albedo · (mfp_c / mfp_max)^this.
+    // One walk serves channels whose free paths differ (skin: 1, 0.35, 0.2 mm), and the long
+    // channel's deep exits come only from its own flights: 0.5 sends it more of them, 20 %
+    // less pixel variance on the skin job than 0 (Cycles' choice) and 13 % less than 1
+    // (docs/performance.md, "Where the subsurface noise comes from").
+    float channel_mfp_exponent = 0.5f;
 };
 
 }  // namespace blanch

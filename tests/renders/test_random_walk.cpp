@@ -607,7 +607,7 @@ TEST(WalkRandom, FirstDrawsComeFromTheSamplerThenTheStream) {
 // entry direction and walk from one Sampler) on the thick slab with a chromatic albedo and the
 // skin's chromatic mean free paths. Unbiased: the reflectance of every channel is the exact
 // half-space albedo within four standard errors. Stratified: the variance of 16-sample pixel
-// means is well below that of walks drawing everything from a stream (measured 0.51 of it;
+// means is well below that of walks drawing everything from a stream (measured 0.52 of it;
 // the first flight's channel and distance carry most of the chromatic walk's noise).
 // Catches: a stratified dimension used in two roles (correlated draws bias the walk); a draw
 // order that depends on the path, so a dimension's strata land on different decisions.
@@ -660,6 +660,45 @@ TEST(RandomWalk, StratifiedDrawsAreUnbiasedAndReducePixelVariance) {
                   (pixel_var[0].x + pixel_var[0].y + pixel_var[0].z);
     std::printf("  pixel variance, stratified / stream: %.3f\n", ratio);
     EXPECT_LT(ratio, 0.8f);
+}
+
+// WalkSettings::channel_mfp_exponent: weighting the channel probabilities by
+// (mfp_c / mfp_max)^0.5 sends the long red channel more flights of its own. On the thick slab
+// with the skin's chromatic free paths both weightings are unbiased (exact half-space albedo
+// within four standard errors per channel); with the weighting red's standard error is well
+// lower (measured 0.70 of the unweighted one) and green's and blue's higher, as a pdf that
+// moves samples between channels must.
+// Catches: the weight applied to the channel probabilities but not to the MIS sum (biased);
+// the weight inverted (red's error would grow).
+TEST(RandomWalk, ChannelMfpWeightingIsUnbiasedAndFavoursTheLongChannel) {
+    const Rgb A(0.85f, 0.6f, 0.4f);
+    SubsurfaceCoefficients c = coefficients_from_albedo(A, kSkinMfpMm);
+    const int n = 40000;
+    Rgb sd[2];
+    for (int mode = 0; mode < 2; ++mode) {
+        WalkSettings settings;
+        settings.max_bounces = 4096;
+        settings.channel_mfp_exponent = mode == 0 ? 0.0f : 0.5f;
+        Rgb sum(0.0f), sum2(0.0f);
+        for (int i = 0; i < n; ++i) {
+            Pcg32 rng(hash_ints(23, i));
+            Vec3 d = cosine_inward(kUp, rng);
+            auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d), c.sigma_s,
+                                 c.sigma_t, rng, settings);
+            if (!r) continue;
+            sum += r->weight;
+            sum2 += r->weight * r->weight;
+        }
+        sd[mode] = standard_error(sum, sum2, float(n));
+        for (int k = 0; k < 3; ++k) {
+            double exact = half_space_albedo(single_scattering_albedo_deon(A[k])).diffuse;
+            std::printf("  exponent %.1f channel %d: R %.4f ± %.4f (exact %.4f)\n",
+                        settings.channel_mfp_exponent, k, sum[k] / n, sd[mode][k], exact);
+            EXPECT_NEAR(sum[k] / n, exact, 4 * sd[mode][k]) << "channel " << k << " mode " << mode;
+        }
+    }
+    EXPECT_LT(sd[1].x, 0.85f * sd[0].x);
+    EXPECT_GT(sd[1].z, sd[0].z);
 }
 
 // ---- independent references ----------------------------------------------------------------
