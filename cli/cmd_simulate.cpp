@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -21,6 +22,22 @@
 #endif
 
 namespace blanch::cli {
+
+namespace {
+
+std::string fixed2(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    return b;
+}
+
+std::string signed_percent(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%+.1f %%", 100 * v);
+    return b;
+}
+
+}  // namespace
 
 int cmd_simulate(const Args& args) {
     std::string scenario_path, output;
@@ -85,9 +102,25 @@ int cmd_simulate(const Args& args) {
             "peak forces (N): thumb %.2f index %.2f middle %.2f ring %.2f pinky %.2f; object "
             "dropped %.1f mm\n",
             peak[0], peak[1], peak[2], peak[3], peak[4], 1000 * sim::object_drop_m(r));
-        std::printf(
-            "targets: grip x share, thumb %.2f index %.2f middle %.2f ring %.2f pinky %.2f\n",
-            r.shares[0], r.shares[1], r.shares[2], r.shares[3], r.shares[4]);
+        std::printf("targets: grip x share, %s index %.2f middle %.2f ring %.2f pinky %.2f\n",
+                    r.thumb_target == sim::ThumbTarget::Balance
+                        ? "thumb: the balance of the fingers' along its normal,"
+                        : ("thumb " + fixed2(r.shares[0])).c_str(),
+                    r.shares[1], r.shares[2], r.shares[3], r.shares[4]);
+        if (r.force_tracking) {
+            const auto [t0, t1] = sim::tracking_window(r);
+            const std::array<double, 5> e = sim::tracking_error(r, t0, t1);
+            std::string line;
+            for (size_t f = 0; f < 5; ++f)
+                if (std::isfinite(e[f]))
+                    line += std::string(line.empty() ? "" : ", ") + kFingerNames[f] + " " +
+                            signed_percent(e[f]);
+            std::printf("force tracking%s: %.2f-%.2f s, force against target: %s\n",
+                        r.tracking_until_s
+                            ? (" (held from " + fixed2(*r.tracking_until_s) + " s)").c_str()
+                            : "",
+                        t0, t1, line.c_str());
+        }
     }
     return 0;
 #endif

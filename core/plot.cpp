@@ -199,6 +199,10 @@ void draw_series(cairo_t* cr, const PlotSeries& s, const Mapping& m, const Sizes
     const bool lines = s.style != PlotSeries::Style::Points;
     const bool marks = s.style != PlotSeries::Style::Line;
     if (lines) {
+        if (s.dashed) {
+            const double dash[2] = {5 * z.s, 3.5 * z.s};
+            cairo_set_dash(cr, dash, 2, 0);
+        }
         bool down = false;
         double lx = 0, ly = 0;
         for (size_t i = 0; i + 1 < n; ++i) {
@@ -217,6 +221,7 @@ void draw_series(cairo_t* cr, const PlotSeries& s, const Mapping& m, const Sizes
             lx = bx, ly = by, down = true;
         }
         cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
     }
     for (size_t i = 0; i < n; ++i) {
         if (!finite_point(s, i)) continue;
@@ -334,9 +339,14 @@ void draw_legend(cairo_t* cr, const Legend& l, const Sizes& z) {
             set_colour(cr, s.color);
             if (s.style != PlotSeries::Style::Points) {
                 cairo_set_line_width(cr, z.line);
+                if (s.dashed) {
+                    const double dash[2] = {5 * z.s, 3.5 * z.s};
+                    cairo_set_dash(cr, dash, 2, 0);
+                }
                 cairo_move_to(cr, sx, cy);
                 cairo_line_to(cr, sx + sample, cy);
                 cairo_stroke(cr);
+                cairo_set_dash(cr, nullptr, 0, 0);
             }
             if (s.style != PlotSeries::Style::Line) {
                 cairo_arc(cr, sx + sample / 2, cy, z.marker, 0, 2 * M_PI);

@@ -17,6 +17,7 @@ struct PlotSeries {
     std::vector<double> x, y;        // same length
     Rgb color{0.12f, 0.47f, 0.71f};  // display (sRGB-encoded) colour in [0, 1]
     Style style = Style::Line;
+    bool dashed = false;  // lines drawn dashed (e.g. a target beside what was reached)
 };
 
 /// A shaded interval of x (e.g. when a spring pulls), drawn under the series.

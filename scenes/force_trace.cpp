@@ -306,6 +306,22 @@ ObjectPose parse_object_pose(const nlohmann::json& p, int ln, const Checker& che
     return out;
 }
 
+/// A record's {finger: newtons} object ("forces" or "targets"), each finger named once.
+FingerForces parse_finger_forces(const nlohmann::json& f, const std::string& key, int ln,
+                                 const Checker& check, std::array<bool, kFingers>* given) {
+    if (!f.is_object())
+        throw check.error(ln, "\"" + key + "\" must be an object {finger: newtons}");
+    FingerForces out{};
+    for (auto it = f.begin(); it != f.end(); ++it) {
+        int i = check.finger(it.key(), ln);
+        const std::string what = key == "forces" ? "force on " + it.key() : "target of " + it.key();
+        double v = json_number(it.value(), ln, what, check);
+        out[size_t(i)] = check.force(v, ln, key == "forces" ? it.key() : it.key() + " (target)");
+        if (given) (*given)[size_t(i)] = true;
+    }
+    return out;
+}
+
 std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const Checker& check,
                                           std::optional<ObjectShape>* object) {
     std::vector<TraceRecord> out;
@@ -337,22 +353,16 @@ std::vector<TraceRecord> parse_json_lines(const std::vector<Line>& lines, const 
         if (!j.contains("t")) throw check.error(ln, "missing time \"t\" (seconds)");
         for (auto it = j.begin(); it != j.end(); ++it)
             if (it.key() != "t" && it.key() != "forces" && it.key() != "joints" &&
-                it.key() != "contact" && it.key() != "object_pose")
+                it.key() != "contact" && it.key() != "object_pose" && it.key() != "targets")
                 throw check.error(ln, "unknown key '" + it.key() +
-                                          "' (expected t, forces, contact, joints, object_pose)");
+                                          "' (expected t, forces, contact, joints, object_pose, "
+                                          "targets)");
         r.time_s = json_number(j["t"], ln, "time \"t\"", check);
         std::array<bool, kFingers> forces_given{};
-        if (j.contains("forces")) {
-            const auto& f = j["forces"];
-            if (!f.is_object())
-                throw check.error(ln, "\"forces\" must be an object {finger: newtons}");
-            for (auto it = f.begin(); it != f.end(); ++it) {
-                int i = check.finger(it.key(), ln);
-                double v = json_number(it.value(), ln, "force on " + it.key(), check);
-                r.forces_n[size_t(i)] = check.force(v, ln, it.key());
-                forces_given[size_t(i)] = true;
-            }
-        }
+        if (j.contains("forces"))
+            r.forces_n = parse_finger_forces(j["forces"], "forces", ln, check, &forces_given);
+        if (j.contains("targets"))
+            r.targets_n = parse_finger_forces(j["targets"], "targets", ln, check, nullptr);
         if (j.contains("contact")) parse_contact_record(j["contact"], ln, check, forces_given, r);
         for (size_t i = 0; i < r.contacts.size(); ++i)
             if (r.contacts[i].has(kContactForce)) forces_given[i] = true;

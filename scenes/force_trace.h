@@ -34,7 +34,10 @@ struct TraceRecord {
     // fields are present only where the record's "contact" form gave them.
     FingerContacts contacts{};
     std::optional<ObjectPose> object_pose;  // where the held object is, if the record says
-    int line = 0;                           // 1-based line in the file, for errors
+    // A simulation's target normal force per digit ("targets", N; 0 for one not named), if
+    // the record gives them: what the grip controller asked for beside what it got.
+    std::optional<FingerForces> targets_n;
+    int line = 0;  // 1-based line in the file, for errors
 };
 
 struct ForceTrace {

@@ -20,8 +20,32 @@ std::vector<PlotSpec> simulation_plot(const SimResult& r, const std::string& tit
         }
         forces.series.push_back(s);
     }
+    // Each digit's target, dashed in its colour where the controller asks for a force (one
+    // legend entry for them all, drawn in grey).
+    bool any_target = false;
+    for (int f = 0; f < 5; ++f) {
+        PlotSeries s;
+        s.color = finger_colour(size_t(f));
+        s.dashed = true;
+        bool asked = false;
+        for (const SimSample& x : r.samples) {
+            s.x.push_back(x.t_s);
+            s.y.push_back(x.targets_n[f]);
+            asked |= x.targets_n[f] > 0;
+        }
+        if (!asked) continue;
+        if (!any_target) {
+            PlotSeries key;
+            key.label = "target (dashed)";
+            key.color = {0.45f, 0.45f, 0.45f};
+            key.dashed = true;
+            forces.series.push_back(key);
+        }
+        any_target = true;
+        forces.series.push_back(s);
+    }
     PlotSeries grip;
-    grip.label = "grip g (thumb target)";
+    grip.label = "grip g";
     grip.color = {0.3f, 0.3f, 0.3f};
     for (const SimSample& x : r.samples) {
         grip.x.push_back(x.t_s);

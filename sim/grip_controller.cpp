@@ -22,11 +22,12 @@ Vec3 to_world(const mjData* d, int body, Vec3 local, bool point) {
 
 GripController::GripController(const HandModel& hand, const World& world,
                                std::vector<double> reference, const std::array<double, 5>& shares,
-                               double force_gain_per_s)
+                               double force_gain_per_s, ThumbTarget thumb_target)
     : hand_(hand),
       reference_(std::move(reference)),
       shares_(shares),
-      gain_per_s_(force_gain_per_s) {
+      gain_per_s_(force_gain_per_s),
+      thumb_target_(thumb_target) {
     for (const Hinge& h : hand.hinges) {
         int j = world.id(mjOBJ_JOINT, h.name);
         qpos_adr_.push_back(world.m()->jnt_qposadr[j]);
@@ -77,8 +78,9 @@ std::vector<double> GripController::grip_torques(const World& world, double grip
     std::vector<double> tau(hand_.hinges.size(), 0.0);
     if (grip_n == 0) return tau;
     std::vector<mjtNum> jacp(3 * size_t(m->nv));
+    const FingerForces target = targets(world, grip_n);
     for (int f = 0; f < 5; ++f) {
-        Vec3 p = force_point(world, f), n = force_direction(world, f) * float(command_n(f, grip_n));
+        Vec3 p = force_point(world, f), n = force_direction(world, f) * float(command_n(f, target));
         mjtNum point[3] = {p.x, p.y, p.z};
         mj_jac(m, d, jacp.data(), nullptr, point, tip_body_[f]);
         for (size_t h = 0; h < hand_.hinges.size(); ++h) {
@@ -105,19 +107,31 @@ FingerForces GripController::measured_forces(const World& world) const {
     return out;
 }
 
-void GripController::track(const FingerForces& measured, double grip_n, double dt_s) {
-    for (size_t f = 1; f < 5; ++f) {  // the fingers; the thumb balances them (header)
-        const double target = grip_n * shares_[f];
-        if (measured[f] <= 0 || target <= 0) continue;  // not touching: no wind-up
+FingerForces GripController::targets(const World& world, double grip_n) const {
+    FingerForces t{};
+    for (size_t f = 0; f < 5; ++f) t[f] = grip_n * shares_[f];
+    if (thumb_target_ == ThumbTarget::Balance && grip_n > 0) {
+        const Vec3 thumb = force_direction(world, 0);
+        t[0] = 0;
+        for (int f = 1; f < 5; ++f)
+            t[0] += t[size_t(f)] * std::max(0.0, -double(dot(force_direction(world, f), thumb)));
+    }
+    return t;
+}
+
+void GripController::track(const FingerForces& measured, const FingerForces& target, double dt_s) {
+    // The thumb is tracked only when its target balances the fingers' (header).
+    for (size_t f = thumb_target_ == ThumbTarget::Balance ? 0 : 1; f < 5; ++f) {
+        if (measured[f] <= 0 || target[f] <= 0) continue;  // not touching: no wind-up
         double& c = correction_n_[f];
-        c += gain_per_s_ * dt_s * (target - measured[f]);
-        c = std::clamp(c, -target, 2 * target + 1.0);
+        c += gain_per_s_ * dt_s * (target[f] - measured[f]);
+        c = std::clamp(c, -target[f], 2 * target[f] + 1.0);
     }
 }
 
-double GripController::command_n(int f, double grip_n) const {
-    if (grip_n == 0) return 0;
-    return std::max(0.0, grip_n * shares_[size_t(f)] + correction_n_[size_t(f)]);
+double GripController::command_n(int f, const FingerForces& target) const {
+    if (target[size_t(f)] <= 0) return 0;
+    return std::max(0.0, target[size_t(f)] + correction_n_[size_t(f)]);
 }
 
 std::vector<double> GripController::shifted_reference(const World& world, double grip_n) const {

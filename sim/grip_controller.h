@@ -9,10 +9,15 @@
 // Force tracking (issue 14): the PD term resists the pressing digit, so the contact force
 // falls short of f; an integral term per finger adds c_i, dc_i/dt = k (target_i - measured_i)
 // while the finger touches the object, so each pressing fingertip's normal force settles on
-// its target g * share_i. The thumb has no integral term: it balances the fingers through the
-// object (with all five force-controlled nothing holds the object's position along the grip
-// and it creeps). Shares are the scenario's (a digit that cannot reach the object gets 0 and
-// the others take its part, which the scenario states); gain 0 is the PD controller alone.
+// its target g * share_i. Shares are the scenario's (a digit that cannot reach the object gets
+// 0 and the others take its part, which the scenario states); gain 0 is the PD controller
+// alone. The thumb's target is either its own share of g (ThumbTarget::Share: it then has no
+// integral term and balances the fingers through the object, since with five fixed targets
+// that do not balance nothing holds the object's position along the grip), or the force that
+// balances the fingers' targets along its line of action, sum_i target_i max(0, -n_i . n_t)
+// (ThumbTarget::Balance: on a curved object, where the fingers press at angles to the thumb,
+// a fixed share over-asks it; the five targets are then consistent and the thumb tracks its
+// own too). The targets are what the log records beside the forces.
 #pragma once
 #include <array>
 #include <vector>
@@ -20,6 +25,7 @@
 #include "scenes/fingers.h"
 #include "sim/hand_model.h"
 #include "sim/mujoco_world.h"
+#include "sim/scenario.h"
 
 namespace blanch::sim {
 
@@ -27,7 +33,8 @@ class GripController {
   public:
     GripController(const HandModel& hand, const World& world, std::vector<double> reference_rad,
                    const std::array<double, 5>& shares = kGripShare,
-                   double force_gain_per_s = kForceGainPerS);
+                   double force_gain_per_s = kForceGainPerS,
+                   ThumbTarget thumb_target = ThumbTarget::Share);
 
     /// Integral gain k of the force tracking (1/s): a 1 N shortfall adds 1 N to the command in
     /// 1/k seconds.
@@ -36,11 +43,14 @@ class GripController {
     /// The normal force each digit's distal capsule receives from the object (N), from the
     /// solved contacts (call after mj_step2, when d->contact and efc_force agree).
     FingerForces measured_forces(const World& world) const;
-    /// One step of the integral term: digits in contact move their correction by
-    /// k dt (g share - measured), clamped to [-g share, 2 g share + 1 N].
-    void track(const FingerForces& measured, double grip_n, double dt_s);
-    /// The commanded normal force of digit f at grip g: g share_f + its correction.
-    double command_n(int finger, double grip_n) const;
+    /// Each digit's target normal force at grip g (N), at the current contacts: the fingers'
+    /// g share_i, the thumb's by its ThumbTarget.
+    FingerForces targets(const World& world, double grip_n) const;
+    /// One step of the integral term: tracked digits in contact move their correction by
+    /// k dt (target - measured), clamped to [-target, 2 target + 1 N].
+    void track(const FingerForces& measured, const FingerForces& targets, double dt_s);
+    /// The commanded normal force of digit f: its target + its correction (0 at grip 0).
+    double command_n(int finger, const FingerForces& targets) const;
     const std::array<double, 5>& shares() const { return shares_; }
 
     /// Joint torques (per hinge, N m) J^T f of the desired fingertip forces for grip `grip_n`,
@@ -65,6 +75,7 @@ class GripController {
     std::vector<double> reference_;
     std::array<double, 5> shares_;
     double gain_per_s_;
+    ThumbTarget thumb_target_;
     std::array<double, 5> correction_n_{};
     std::vector<int> qpos_adr_, dof_adr_;
     std::array<int, 5> tip_body_{}, tip_geom_{};

@@ -22,6 +22,10 @@ std::string trace_line(const SimSample& s) {
     for (size_t f = 0; f < kFingerNames.size(); ++f)
         l += std::string(f ? ", " : "") + "\"" + kFingerNames[f] +
              "\": " + num(s.forces_n[f], "%.6f");
+    l += "}, \"targets\": {";
+    for (size_t f = 0; f < kFingerNames.size(); ++f)
+        l += std::string(f ? ", " : "") + "\"" + kFingerNames[f] +
+             "\": " + num(s.targets_n[f], "%.6f");
     l += "}, \"contact\": {";
     for (size_t f = 0; f < kFingerNames.size(); ++f) {
         // The force is in "forces" (a finger's force given twice is an error): here where and

@@ -106,7 +106,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     s.path = path;
     r.keys(j, "",
            {"object", "grip", "spring", "duration_s", "rate_hz", "timestep_s", "gravity_m_s2",
-            "seed", "jitter_m", "description", "shares", "force_tracking"});
+            "seed", "jitter_m", "description", "shares", "force_tracking", "thumb_target",
+            "tracking_until_s"});
     if (j.contains("description") && !j["description"].is_string())
         r.fail("'description' must be a string");
     if (j.contains("object")) {
@@ -188,6 +189,20 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     if (j.contains("force_tracking")) {
         if (!j["force_tracking"].is_boolean()) r.fail("'force_tracking' must be true or false");
         s.force_tracking = j["force_tracking"].get<bool>();
+    }
+    if (j.contains("tracking_until_s")) {
+        if (!s.force_tracking)
+            r.fail("'tracking_until_s' needs \"force_tracking\": true (it ends the tracking)");
+        s.tracking_until_s = r.in_range(j["tracking_until_s"], "tracking_until_s", 0, kMaxTimeS);
+    }
+    if (j.contains("thumb_target")) {
+        const json& t = j["thumb_target"];
+        if (t == "share")
+            s.thumb_target = ThumbTarget::Share;
+        else if (t == "balance")
+            s.thumb_target = ThumbTarget::Balance;
+        else
+            r.fail("'thumb_target' must be \"share\" or \"balance\"");
     }
     if (j.contains("spring")) {
         const json& sp = j["spring"];

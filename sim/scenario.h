@@ -37,6 +37,9 @@ struct SpringSpec {
 };
 
 /// Default share of the grip g per digit (thumb .. pinky): the thumb opposes the four fingers.
+/// How the thumb's target normal force is set (grip_controller.h).
+enum class ThumbTarget { Share, Balance };
+
 constexpr std::array<double, 5> kGripShare = {1.0, 0.35, 0.30, 0.20, 0.15};
 
 struct Scenario {
@@ -51,6 +54,13 @@ struct Scenario {
     // "force_tracking": the fingers' integral force terms (grip_controller.h) are on, so each
     // pressing finger's normal force settles on grip * share; off, the PD controller alone.
     bool force_tracking = false;
+    // "thumb_target": "share" (grip * the thumb's share) or "balance" (the force balancing
+    // the fingers' targets along the thumb's normal; grip_controller.h).
+    ThumbTarget thumb_target = ThumbTarget::Share;
+    // "tracking_until_s": from this time on the integral terms hold their corrections, so the
+    // grasp answers a later perturbation (the spring) with its compliance alone, as a hand
+    // that has not yet reacted does; the targets stay logged.
+    std::optional<double> tracking_until_s;
     std::optional<SpringSpec> spring;
     double duration_s = 5.0;
     double rate_hz = 100.0;

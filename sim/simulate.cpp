@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "core/error.h"
@@ -110,7 +111,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
     set_hand_qpos(hand, w, ref);
     mj_forward(w.m(), w.d());
     GripController ctl(hand, w, ref, sc.shares,
-                       sc.force_tracking ? GripController::kForceGainPerS : 0.0);
+                       sc.force_tracking ? GripController::kForceGainPerS : 0.0, sc.thumb_target);
     ContactProbe probe(hand, w);
     PoseMapper mapper(asset, hand.moving_bodies);
 
@@ -119,6 +120,9 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
     r.reference_rad = ref;
     r.object = object_shape(sc.object);
     r.shares = sc.shares;
+    r.thumb_target = sc.thumb_target;
+    r.force_tracking = sc.force_tracking;
+    r.tracking_until_s = sc.tracking_until_s;
     r.object_start_m = start;
     r.gravity_dir = frame.down;
     if (sc.spring) r.spring_s = std::make_pair(sc.spring->start_s, sc.spring->end_s);
@@ -147,6 +151,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
         const double grip = sc.grip_at(t);
         mj_step1(m, d);  // kinematics and collision at time t
         mju_zero(d->qfrc_applied, m->nv);
+        const FingerForces target = ctl.targets(w, grip);
         ctl.apply(w, grip);
         if (sc.spring) apply_spring(*sc.spring, w, object_body, spring_start, t);
         // Sample this state before integrating: mj_step2 solves the contact forces at time t
@@ -159,13 +164,14 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
             for (size_t h = 0; h < hinge.size(); ++h) hinge[h] = d->qpos[ctl.qpos_address(h)];
         mj_step2(m, d);
         const FingerForces measured = ctl.measured_forces(w);
-        ctl.track(measured, grip, dt);
+        if (!sc.tracking_until_s || t < *sc.tracking_until_s) ctl.track(measured, target, dt);
         if (!log) continue;
         SimSample s;
         // k / rate exactly on the grid (1.0 at 300 Hz, not 300 * (1/300) rounded).
         s.t_s = step % log_every == 0 ? double(step / log_every) / sc.rate_hz : t;
         s.grip_n = grip;
         s.forces_n = measured;
+        s.targets_n = target;
         s.contact = probe.measure(w, hinge);
         std::vector<Quat> rel;
         for (size_t b = 0; b < moving_body.size(); ++b)
@@ -182,6 +188,26 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.steps = steps + 1;
     return r;
+}
+
+std::array<double, 5> tracking_error(const SimResult& r, double t0_s, double t1_s) {
+    std::array<double, 5> force{}, target{}, out{};
+    int n = 0;
+    for (const SimSample& s : r.samples)
+        if (s.t_s >= t0_s && s.t_s <= t1_s) {
+            for (size_t f = 0; f < 5; ++f) force[f] += s.forces_n[f], target[f] += s.targets_n[f];
+            ++n;
+        }
+    for (size_t f = 0; f < 5; ++f)
+        out[f] = n > 0 && target[f] > 0 ? force[f] / target[f] - 1
+                                        : std::numeric_limits<double>::quiet_NaN();
+    return out;
+}
+
+std::pair<double, double> tracking_window(const SimResult& r) {
+    double end = r.samples.empty() ? 0 : r.samples.back().t_s;
+    if (r.tracking_until_s) end = std::min(end, *r.tracking_until_s);
+    return {end - 0.5, end};
 }
 
 double object_drop_m(const SimResult& r) {

@@ -40,6 +40,7 @@ struct SimSample {
     double t_s = 0;
     double grip_n = 0;
     FingerForces forces_n{};
+    FingerForces targets_n{};       // the controller's target normal force per digit
     Pose pose;                      // every joint of the asset (local rotations)
     std::vector<double> hinge_rad;  // HandModel::hinges order
     Vec3 object_m;                  // object centre
@@ -53,6 +54,9 @@ struct SimResult {
     std::vector<double> reference_rad;  // the reference grasp
     ObjectShape object;                 // the held object's shape (the log's header record)
     std::array<double, 5> shares{};     // each digit's target is grip * share
+    ThumbTarget thumb_target = ThumbTarget::Share;
+    bool force_tracking = false;
+    std::optional<double> tracking_until_s;  // when the integral terms stop, if they do
     Vec3 object_start_m;
     Vec3 gravity_dir;                                   // unit
     std::optional<std::pair<double, double>> spring_s;  // when the spring pulls (s), if any
@@ -67,6 +71,15 @@ ObjectShape object_shape(const ObjectSpec& object);
 /// Deterministic for a given scenario and seed. Throws std::runtime_error if MuJoCo fails.
 SimResult simulate(const Scenario& scenario, const GltfAsset& asset, const JointGains& gains = {},
                    long max_steps = kDefaultMaxSimSteps);
+
+/// Per digit, the mean normal force over the samples in [t0_s, t1_s] relative to the mean
+/// target there, minus 1 (-0.05: 5 % short); NaN for a digit asked for no force there, or
+/// when no sample falls in the window.
+std::array<double, 5> tracking_error(const SimResult& r, double t0_s, double t1_s);
+
+/// The window the CLI reports tracking over: the last half second of tracking (before
+/// `tracking_until_s`, else of the run).
+std::pair<double, double> tracking_window(const SimResult& r);
 
 /// Distance the object's centre fell along gravity between the first and last sample (m).
 double object_drop_m(const SimResult& r);

@@ -192,6 +192,30 @@ TEST(TraceParsing, MalformedJsonLinesNamesFileAndLine) {
     expect_error(ok + "[0.01, 1]\n", "t.jsonl", 2, "expected a JSON object");
 }
 
+// A simulation's "targets" (what the grip controller asked of each digit) are read beside the
+// forces and checked as they are: a finger named, newtons finite and >= 0.
+TEST(TraceParsing, TargetsAreReadAndCheckedLikeForces) {
+    ForceTrace t = parse_trace(
+        "{\"t\": 0, \"forces\": {\"index\": 1}, \"targets\": {\"thumb\": 4, \"index\": 1.4}}\n"
+        "{\"t\": 0.01, \"forces\": {\"index\": 1}}\n",
+        "t.jsonl", kJoints);
+    ASSERT_EQ(t.records.size(), 2u);
+    ASSERT_TRUE(t.records[0].targets_n.has_value());
+    EXPECT_EQ((*t.records[0].targets_n)[0], 4.0);
+    EXPECT_EQ((*t.records[0].targets_n)[1], 1.4);
+    EXPECT_EQ((*t.records[0].targets_n)[2], 0.0);
+    EXPECT_EQ(t.records[0].forces_n[0], 0.0) << "a target is not a force";
+    EXPECT_FALSE(t.records[1].targets_n.has_value());
+    const std::string ok = "{\"t\": 0, \"forces\": {\"index\": 1}}\n";
+    expect_error(ok + "{\"t\": 0.01, \"targets\": {\"index\": -1}}\n", "t.jsonl", 2, "negative");
+    expect_error(ok + "{\"t\": 0.01, \"targets\": {\"palm\": 1}}\n", "t.jsonl", 2,
+                 "unknown finger 'palm'");
+    expect_error(ok + "{\"t\": 0.01, \"targets\": [1, 2]}\n", "t.jsonl", 2,
+                 "\"targets\" must be an object");
+    expect_error(ok + "{\"t\": 0.01, \"targets\": {\"index\": \"1\"}}\n", "t.jsonl", 2,
+                 "must be a number");
+}
+
 TEST(TraceParsing, ReadTraceNamesAMissingFile) {
     try {
         read_trace("/nonexistent/trace.csv", kJoints);

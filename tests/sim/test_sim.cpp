@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "core/error.h"
 #include "core/gltf.h"
 #include "core/skinning.h"
 #include "scenes/finger_palette.h"
@@ -132,6 +134,125 @@ TEST(SimCylinder, EveryDigitPressesAndTheRodStaysTwoSeconds) {
     Scenario open = s;
     open.grip = {{0.0, 0.0}};
     EXPECT_GT(object_drop_m(simulate(open, hand_asset())), 0.10) << "it should fall without grip";
+}
+
+Scenario shipped(const std::string& name) {
+    return load_scenario(std::string(BLANCH_SOURCE_DIR) + "/scenes/scenarios/" + name);
+}
+
+// Issue 14: each shipped scenario's controller reaches the targets it logs, within 10 % for
+// every digit asked for a force, on its plateau (grip-ramp's top; spring-pull's hold before
+// the pull, while it tracks; the rod's hold), and the log's targets read back as written.
+TEST(SimTargets, EveryScenarioTracksItsLoggedTargetsOnItsPlateau) {
+    struct Case {
+        const char* file;
+        double duration_s, t0_s, t1_s;
+    };
+    for (const Case& c :
+         {Case{"grip-ramp.json", 6.0, 4.5, 6.0}, Case{"spring-pull.json", 1.2, 0.5, 1.0},
+          Case{"cylinder-grip.json", 2.0, 1.5, 2.0}}) {
+        Scenario s = shipped(c.file);
+        s.duration_s = c.duration_s;
+        SimResult r = simulate(s, hand_asset());
+        const std::array<double, 5> e = tracking_error(r, c.t0_s, c.t1_s);
+        int asked = 0;
+        for (size_t d = 0; d < 5; ++d) {
+            std::printf("%s %.1f-%.1f s, %s: %+.1f %%\n", c.file, c.t0_s, c.t1_s, kFingerNames[d],
+                        100 * e[d]);
+            if (s.shares[d] == 0) {
+                EXPECT_TRUE(std::isnan(e[d])) << c.file << ": " << kFingerNames[d];
+                continue;
+            }
+            ++asked;
+            EXPECT_LT(std::abs(e[d]), 0.10) << c.file << ": " << kFingerNames[d];
+        }
+        EXPECT_GE(asked, 4) << c.file;
+        // The fingers' targets are grip x share (the thumb's too unless it balances them).
+        for (const SimSample& x : r.samples)
+            for (size_t d = s.thumb_target == ThumbTarget::Balance ? 1 : 0; d < 5; ++d)
+                ASSERT_DOUBLE_EQ(x.targets_n[d], x.grip_n * s.shares[d]) << c.file;
+        ForceTrace t = parse_trace(trace_text(r), "log.jsonl", joint_names(hand_asset()));
+        ASSERT_EQ(t.records.size(), r.samples.size());
+        for (size_t i = 0; i < r.samples.size(); ++i) {
+            ASSERT_TRUE(t.records[i].targets_n.has_value());
+            for (size_t d = 0; d < 5; ++d)
+                ASSERT_NEAR((*t.records[i].targets_n)[d], r.samples[i].targets_n[d], 1e-6);
+        }
+    }
+}
+
+// On the rod the fingers press at angles to the thumb, so the force that balances theirs along
+// its normal is less than the sum of their shares, and the thumb reaches it. Asked for its own
+// share (the grip) instead, untracked, the thumb's pad falls far short (measured 26 % of it:
+// the rod rolls toward the palm, onto the thumb's proximal phalanx).
+TEST(SimTargets, OnTheRodTheThumbsTargetBalancesTheFingers) {
+    Scenario s = shipped("cylinder-grip.json");
+    ASSERT_EQ(s.thumb_target, ThumbTarget::Balance);
+    s.duration_s = 2.0;
+    SimResult r = simulate(s, hand_asset());
+    double target = 0, fingers = 0;
+    int n = 0;
+    for (const SimSample& x : r.samples)
+        if (x.t_s >= 1.5) {
+            target += x.targets_n[0];
+            for (size_t d = 1; d < 5; ++d) fingers += x.targets_n[d];
+            ++n;
+        }
+    target /= n, fingers /= n;
+    std::printf("rod: thumb target %.3f N, fingers' targets sum %.3f N\n", target, fingers);
+    EXPECT_LT(target, 0.97 * fingers);
+    EXPECT_GT(target, 0.6 * fingers);
+    EXPECT_LT(std::abs(tracking_error(r, 1.5, 2.0)[0]), 0.1);
+    s.thumb_target = ThumbTarget::Share;
+    SimResult share = simulate(s, hand_asset());
+    const double e = tracking_error(share, 1.5, 2.0)[0];
+    std::printf("rod, thumb asked for the grip: %+.1f %%\n", 100 * e);
+    EXPECT_LT(e, -0.1) << "a fixed share was expected to miss on the curved side";
+}
+
+// Figure 14: with the tracking held from the spring's start the pull redistributes the
+// forces against the unchanged targets (the block turns in the compliant grasp); an integral
+// term left on cancels that.
+TEST(SimTargets, HeldTrackingLetsTheSpringRedistributeTheForces) {
+    Scenario s = shipped("spring-pull.json");
+    ASSERT_TRUE(s.spring.has_value());
+    ASSERT_TRUE(s.tracking_until_s.has_value());
+    EXPECT_EQ(*s.tracking_until_s, s.spring->start_s);
+    SimResult held = simulate(s, hand_asset());
+    const double after = s.spring->end_s + 0.5, end = s.duration_s;
+    for (const SimSample& x : held.samples)
+        for (size_t d = 0; d < 5; ++d) ASSERT_DOUBLE_EQ(x.targets_n[d], x.grip_n * s.shares[d]);
+    const std::array<double, 5> e = tracking_error(held, after, end);
+    std::printf("after the pull: index %+.1f %%, middle %+.1f %%, ring %+.1f %%\n", 100 * e[1],
+                100 * e[2], 100 * e[3]);
+    EXPECT_LT(e[1], -0.15) << "the index should ease as the block turns";
+    EXPECT_GT(std::max(e[2], e[3]), 0.08) << "middle or ring should take more";
+    s.tracking_until_s.reset();
+    const std::array<double, 5> on = tracking_error(simulate(s, hand_asset()), after, end);
+    for (size_t d = 1; d < 4; ++d)
+        EXPECT_LT(std::abs(on[d]), 0.05) << kFingerNames[d] << ": tracking should cancel it";
+}
+
+TEST(SimScenario, ThumbTargetAndTrackingEndAreChecked) {
+    auto error_of = [](const std::string& text) -> std::string {
+        try {
+            parse_scenario(text, "s.json");
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), "s.json");
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_NE(error_of(R"({"thumb_target": "all"})").find("thumb_target"), std::string::npos);
+    EXPECT_NE(error_of(R"({"thumb_target": 1})").find("thumb_target"), std::string::npos);
+    EXPECT_NE(error_of(R"({"tracking_until_s": 1})").find("force_tracking"), std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"force_tracking": true, "tracking_until_s": -1})").find("tracking_until_s"),
+        std::string::npos);
+    Scenario ok = parse_scenario(
+        R"({"force_tracking": true, "tracking_until_s": 2, "thumb_target": "balance"})", "s.json");
+    EXPECT_EQ(ok.thumb_target, ThumbTarget::Balance);
+    EXPECT_EQ(ok.tracking_until_s, 2.0);
 }
 
 TEST(SimGrip, JacobianTransposeMatchesVirtualWork) {
@@ -262,6 +383,28 @@ TEST(SimPlot, SharedPaletteAndTheSpringIntervalShaded) {
         r.samples.push_back(s);
     }
     r.spring_s = std::make_pair(1.0, 3.0);
+    {
+        // The targets: dashed, in each asked digit's colour (the pinky, asked for nothing,
+        // has none), with one legend entry.
+        SimResult t = r;
+        for (SimSample& s : t.samples) s.targets_n = {2, 0.7, 0.6, 0.4, 0};
+        int dashed = 0, keys = 0;
+        const std::vector<PlotSpec> with_targets = sim::simulation_plot(t, "targets");
+        for (const PlotSeries& s : with_targets[0].series) {
+            if (!s.dashed) continue;
+            if (s.y.empty()) {
+                keys += !s.label.empty();
+                continue;
+            }
+            ++dashed;
+            bool digit = false;
+            for (size_t f = 0; f < 4; ++f) digit |= s.color == finger_colour(f);
+            EXPECT_TRUE(digit);
+            EXPECT_DOUBLE_EQ(s.y[0], s.color == finger_colour(0) ? 2.0 : s.y[0]);
+        }
+        EXPECT_EQ(dashed, 4);
+        EXPECT_EQ(keys, 1);
+    }
     std::vector<PlotSpec> panels = sim::simulation_plot(r, "spring-pull");
     ASSERT_EQ(panels.size(), 2u);
     for (size_t f = 0; f < 5; ++f) {
