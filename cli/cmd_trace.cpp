@@ -5,6 +5,7 @@
 #include "cli/render_setup.h"
 #include "core/error.h"
 #include "renders/trace_render.h"
+#include "scenes/camera_preset.h"
 
 namespace blanch::cli {
 
@@ -35,6 +36,11 @@ int cmd_trace(const Args& args) {
     p.flag("--no-filter", "render the model's coefficients unfiltered (no viscosity filter)",
            &no_filter);
     p.flag("--dry-run", "print the frames and which are finished; render nothing", &t.dry_run);
+    std::string preset_name;
+    p.option("--camera-preset", "NAME",
+             "frame the grasp with a preset camera instead of the job's: grasp-nails (the "
+             "fingertips and their nails) or grasp-side",
+             &preset_name);
     double max_frames = double(kDefaultMaxTraceFrames);
     p.option("--max-frames", "N", "refuse a sequence of more than N frames (default 100000)",
              &max_frames);
@@ -49,6 +55,13 @@ int cmd_trace(const Args& args) {
     t.render.threads = o.threads;
     t.render.quiet = o.quiet;
     Job job = load_job_with_overrides(o);
+    if (!preset_name.empty()) {
+        job.camera_preset = camera_preset_from_name(preset_name);
+        if (!job.camera_preset)
+            throw UsageError("--camera-preset: expected grasp-nails or grasp-side, got '" +
+                             preset_name + "'");
+        job.camera.reset();
+    }
     std::ostream quiet_log(nullptr);
     std::ostream& log = t.dry_run ? std::cout : o.quiet ? quiet_log : std::cerr;
     TraceRenderResult r = render_trace(job, t, log);

@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/moved_light.h"
+#include "scenes/camera_preset.h"
 #include "scenes/trace_sampling.h"
 
 namespace blanch {
@@ -98,7 +99,13 @@ FrameSettings frame_settings(const Job& job, const SequenceFrame& f) {
     s.mode = job.skin_mode_override;
     // FNV-1a of the job file's text: any edit of the job (camera, lights, materials) counts.
     uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : job.source ? job.source->text : std::string()) {
+    std::string hashed = job.source ? job.source->text : std::string();
+    // A preset given on the command line (`blanch trace --camera-preset`) replaces the file's
+    // camera: a frame rendered through another camera is not finished.
+    if (job.camera_preset)
+        hashed += std::string("\ncamera preset ") + camera_preset_name(*job.camera_preset) + " " +
+                  std::to_string(job.camera_preset_fov_deg);
+    for (unsigned char c : hashed) {
         h ^= c;
         h *= 0x100000001b3ULL;
     }

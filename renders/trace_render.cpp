@@ -259,6 +259,13 @@ TraceRenderResult render_trace(const Job& job, const TraceRenderOptions& o, std:
     if (auto cam = trace_camera(job, asset, result.frames, trace)) {
         result.camera = cam;
         for (SequenceFrame& sf : seq) sf.camera = [c = *cam](const CameraParams&) { return c; };
+    } else if (trace.object && job.camera) {
+        // A simulated grasp seen through a camera set for another pose (the sample trace's)
+        // shows the fingertips at the edge: say how to frame it.
+        result.notes.push_back(
+            "the log is a simulated grasp (it names a held object) and the job sets its own "
+            "camera; --camera-preset grasp-nails or grasp-side frames the grasp (or "
+            "jobs/grasp.json)");
     }
     SequenceOptions so;
     so.dir = o.dir;

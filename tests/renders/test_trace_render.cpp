@@ -17,6 +17,7 @@
 #include "core/skinning.h"
 #include "renders/trace_render.h"
 #include "renders/turntable.h"
+#include "scenes/camera_preset.h"
 #include "scenes/coefficient_filter.h"
 #include "scenes/finger_palette.h"
 #include "scenes/scene.h"
@@ -581,4 +582,49 @@ TEST(TraceRender, RenderedCoefficientsFollowTheAsymmetricFilter) {
         const double share = r.coefficients[size_t(n - 1)][1][0] / r.coefficients[10][1][0];
         EXPECT_NEAR(abs_dq_sum(frame(dir, n)) / at_release, share, 1e-4) << "frame " << n;
     }
+}
+
+// Issue 14: a simulated grasp's log through a job camera set for another pose says how to
+// frame it; `--camera-preset` replaces the job's camera, and a frame rendered through the job's
+// camera is then not taken as finished.
+TEST(TraceRender, GraspLogThroughTheJobsCameraSaysHowToFrameIt) {
+    fs::path dir = scratch("grasp_note");
+    fs::path log = write_file(
+        dir / "grasp.jsonl",
+        "{\"object\": {\"shape\": \"box\", \"size_mm\": [40, 30, 60]}}\n"
+        "{\"t\": 0, \"forces\": {\"index\": 1}, \"object_pose\": {\"position_m\": [0, -0.15, "
+        "0.02], \"rotation\": [0, 0, 0, 1]}}\n"
+        "{\"t\": 0.05, \"forces\": {\"index\": 2}}\n");
+    Job job = tiny_job();
+    CameraParams cam;
+    cam.from = Vec3(0.1f, -0.1f, 0.3f);
+    cam.at = Vec3(0, -0.1f, 0);
+    job.camera = cam;
+    TraceRenderOptions o = options(log, dir / "dry", "");
+    o.dry_run = true;
+    std::ostringstream out;
+    TraceRenderResult r = render_trace(job, o, out);
+    EXPECT_FALSE(r.camera.has_value());
+    bool said = false;
+    for (const std::string& n : r.notes) said |= n.find("--camera-preset") != std::string::npos;
+    EXPECT_TRUE(said) << "no note on framing the grasp";
+    job.camera.reset();
+    job.camera_preset = CameraPreset::GraspNails;
+    r = render_trace(job, o, out);
+    EXPECT_TRUE(r.camera.has_value());
+    for (const std::string& n : r.notes) EXPECT_EQ(n.find("--camera-preset"), std::string::npos);
+
+    const std::string trace_job = std::string(BLANCH_SOURCE_DIR) + "/scenes/jobs/trace.json";
+    const std::string base = "trace " + trace_job + " -q --res 16x12 --spp 1 --frames 1-1 --log " +
+                             log.string() + " -o " + (dir / "cli").string();
+    auto first = blanch::testing::run_blanch(base);
+    ASSERT_EQ(first.code, 0) << first.err;
+    const Image job_view = frame(dir / "cli", 1);
+    auto preset = blanch::testing::run_blanch(base + " --camera-preset grasp-nails");
+    ASSERT_EQ(preset.code, 0) << preset.err;
+    EXPECT_FALSE(job_view.pixels == frame(dir / "cli", 1).pixels)
+        << "the frame seen through the job's camera was kept as finished";
+    auto bad = blanch::testing::run_blanch(base + " --camera-preset nails");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("grasp-nails or grasp-side"), std::string::npos) << bad.err;
 }
