@@ -31,8 +31,13 @@ Vec3 mean(const std::vector<Vec3>& v) {
     return v.empty() ? s : s / float(v.size());
 }
 
-/// How far the side view turns from the finger row toward the fingers' nails.
-constexpr float kSideTurnDeg = 25.0f;
+/// The side view's direction in the grip's frame: from the index side, turned kSideTurnDeg
+/// toward the fingers' nails and raised kSideRaiseDeg toward the knuckles. On the grip-ramp
+/// sequence every turn of 20-35° raised 50-60° keeps the block off the lines of sight to the
+/// four pressing distal phalanges; raised 45°, it hid the thumb's tip at rest. More turn shows
+/// more of the middle finger and less of the thumb.
+constexpr float kSideTurnDeg = 30.0f;
+constexpr float kSideRaiseDeg = 55.0f;
 
 Vec3 orthogonal(Vec3 v, Vec3 d) {
     Vec3 r = v - d * dot(v, d);
@@ -82,22 +87,33 @@ CameraParams grasp_camera(CameraPreset preset, const GraspPoints& g, int width, 
         toward_eye = normalize(nail + bone * 0.8f);
         up = orthogonal(-bone, toward_eye);
     } else {
-        // Along the row of fingertips, from the index side (index minus pinky: the first
-        // pose's second and fifth tips), the backs of the fingers up.
-        Vec3 row = g.tips.size() >= 5 ? g.tips[1] - g.tips[4] : Vec3(0);
-        toward_eye = length(row) > 0 ? normalize(row) : nail;
-        // Turned toward the fingers' nails (away from the face they press) by kSideTurnDeg:
-        // looking straight along the row, the object's near end stands in front of the pads
-        // it lies between (its faces are seen from inside), and hid the fingertips.
-        Vec3 finger_nails(0);
-        for (size_t i = 0; i < g.nails.size(); ++i)
-            if (i % 5 != 0) finger_nails += g.nails[i];
-        Vec3 side = orthogonal(finger_nails, toward_eye);
-        if (length(side) > 0) {
-            const float a = kSideTurnDeg * kPi / 180.0f;
-            toward_eye = normalize(toward_eye * std::cos(a) + side * std::sin(a));
-        }
-        up = orthogonal(nail, toward_eye);
+        // The grip's frame, from the fingertips of every pose: x from the index and middle
+        // tips to the thumb tip (the thumb is placed opposite their pads), y from the tips
+        // toward the knuckles (against the distal bones), z across the fingers toward the
+        // index (from the pinky).
+        Vec3 thumb(0), pads(0), row(0);
+        if (g.tips.size() % 5 == 0)
+            for (size_t i = 0; i < g.tips.size(); i += 5) {
+                thumb += g.tips[i];
+                pads += (g.tips[i + 1] + g.tips[i + 2]) * 0.5f;
+                row += g.tips[i + 1] - g.tips[i + 4];
+            }
+        const Vec3 x = length(thumb - pads) > 0 ? normalize(thumb - pads) : -nail;
+        Vec3 y = orthogonal(-bone, x);
+        if (length(y) == 0) y = orthogonal(Vec3(0, 1, 0), x);
+        if (length(y) == 0) y = orthogonal(Vec3(1, 0, 0), x);
+        Vec3 z = normalize(cross(x, y));
+        if (dot(z, row) < 0) z = -z;
+        // Looking straight along the row, the object's near end stands in front of the pads it
+        // lies between (its faces are seen from inside) and hid the fingertips; turned 25°
+        // toward the fingers' nails at the pads' height, it hid the thumb on its far side. The
+        // pads press the object's faces near its top edge, so from above that edge the lines of
+        // sight to the thumb and to the fingertips pass over the object: the thumb presses one
+        // face, the fingers the other, the object between them.
+        const float turn = kSideTurnDeg * kPi / 180.0f, raise = kSideRaiseDeg * kPi / 180.0f;
+        toward_eye = normalize((z * std::cos(turn) - x * std::sin(turn)) * std::cos(raise) +
+                               y * std::sin(raise));
+        up = orthogonal(y, toward_eye);
     }
     if (length(up) == 0) up = orthogonal(Vec3(0, 1, 0), toward_eye);
     if (length(up) == 0) up = orthogonal(Vec3(1, 0, 0), toward_eye);

@@ -2,10 +2,14 @@
 // their nails toward the camera): a view framed on the fingertips of every pose of a sequence
 // (and, for the side view, the held object), computed from the skeleton's tip joints, so a job
 // need not know where a simulation put the hand. "grasp-nails" looks at the distal phalanges'
-// backs from beyond the fingertips, a close-up of the tips; "grasp-side" looks along the row of
-// fingertips from the index side, turned 25° toward the fingers' nails so that the fingers
-// pressing the object are in front of it (the thumb, on its far side, is behind it). The
-// distance is the smallest that keeps every framed point inside a margin of the image.
+// backs from beyond the fingertips, a close-up of the tips; "grasp-side" shows the pinch from
+// the index side and above the object's top edge, near which the pads press its faces: in the
+// grip's frame (from the index and middle tips to the thumb tip, up toward the knuckles, across
+// the fingers), turned 30° from the finger row toward the fingers' nails and raised 55°, so
+// that the lines of sight to the thumb's and the fingers' distal phalanges pass over the object
+// and the thumb presses one face, the fingers the other (the index stands in front of much of
+// the middle and ring fingers). The distance is the smallest that keeps every framed point
+// inside a margin of the image.
 #pragma once
 #include <optional>
 #include <string>

@@ -1,8 +1,8 @@
 // Issue 14, Part A: the simulated grasp, rendered. The log round-trips the held object's shape
 // and pose; a rendered trace frame shows the object where the simulation put it (its centre
-// projected by the frame's camera lands among object-ID pixels), and the side view's object
-// hides none of the pressing fingertips; the grip controller tracks
-// each pressing digit's target on the plateau (drop-test box at constant grip, and the
+// projected by the frame's camera lands among object-ID pixels), and the side view shows the
+// pinch (the object hides neither the thumb nor the pressing fingertips); the grip controller
+// tracks each pressing digit's target on the plateau (drop-test box at constant grip, and the
 // grip-ramp scenario, whose peaks come with the ramp, not the release).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -177,13 +177,15 @@ bool segment_hits_box(Vec3 from, Vec3 to, const ObjectPose& pose, Vec3 h) {
 
 }  // namespace
 
-TEST(SimGrasp, SideViewSeesEveryPressingFingertipInFrontOfTheObject) {
-    // Looking straight along the finger row, the block's near end stood between the camera
-    // and the pads it lies between (its faces seen from inside) and hid the fingertips
-    // (README's side sheet); turned toward the fingers' nails, the fingers are in front of
-    // it. The line of sight to the last three quarters of each finger's distal phalanx, at
-    // every frame of the grip-ramp sequence, misses the block (the thumb, on its far side
-    // from this view, may pass behind it).
+TEST(SimGrasp, SideViewSeesThePinchThumbAndFingertipsPastTheObject) {
+    // The side view must show the pinch: the thumb's distal phalanx on one face of the block,
+    // the index's, middle's and ring's on the other. Looking straight along the finger row,
+    // the block's near end stood between the camera and the pads it lies between (its faces
+    // seen from inside) and hid the fingertips; turned 25 degrees toward the fingers' nails,
+    // the fingers were in front of it but the thumb behind it (README's side sheet). At every
+    // frame of the grip-ramp sequence, the line of sight to the last three quarters of each of
+    // the four distal phalanges misses the block, each of those points is in frame, and in the
+    // image the block's centre lies between the thumb tip and the fingertips.
     SimResult r = simulate(scenario("grip-ramp.json"), hand_asset());
     ForceTrace t = parse_trace(trace_text(r), "sim.jsonl", joint_names(hand_asset()));
     Pose rest;
@@ -197,24 +199,39 @@ TEST(SimGrasp, SideViewSeesEveryPressingFingertipInFrontOfTheObject) {
     ASSERT_TRUE(cam.has_value());
     ASSERT_TRUE(t.object.has_value());
     const Vec3 h = half_extents_m(*t.object);
+    const int w = job.render.width, ht = job.render.height;
     int checked = 0;
     for (const TraceFrame& f : frames) {
         ASSERT_TRUE(f.object_pose.has_value());
         std::vector<Mat4> world = joint_world_transforms(hand_asset(), f.pose);
-        for (const char* digit : {"index-finger", "middle-finger", "ring-finger"}) {
+        Vec2 thumb_tip, finger_tips;
+        for (const char* digit : {"thumb", "index-finger", "middle-finger", "ring-finger"}) {
             const std::string d = digit;
             Vec3 a = world[size_t(joint_index(hand_asset(), d + "-phalanx-distal"))]
                          .translation_part(),
                  b = world[size_t(joint_index(hand_asset(), d + "-tip"))].translation_part();
             for (float u : {0.25f, 0.5f, 0.75f, 1.0f}) {
-                EXPECT_FALSE(segment_hits_box(cam->from, a + (b - a) * u, *f.object_pose, h))
+                const Vec3 p = a + (b - a) * u;
+                EXPECT_FALSE(segment_hits_box(cam->from, p, *f.object_pose, h))
                     << "frame " << f.number << " (" << f.time_s << " s): the " << digit << " at "
                     << u << " of its distal phalanx is behind the object";
+                auto px = project_to_film(*cam, w, ht, p);
+                ASSERT_TRUE(px.has_value()) << digit << " behind the camera";
+                EXPECT_TRUE(px->x >= 0 && px->x <= w && px->y >= 0 && px->y <= ht)
+                    << "frame " << f.number << ": the " << digit << " at " << u
+                    << " of its distal phalanx is out of frame at " << px->x << "," << px->y;
+                if (u == 1.0f && d == "thumb") thumb_tip = *px;
+                if (u == 1.0f && d != "thumb") finger_tips = finger_tips + *px * (1.0f / 3);
                 ++checked;
             }
         }
+        auto centre = project_to_film(*cam, w, ht, f.object_pose->position_m);
+        ASSERT_TRUE(centre.has_value());
+        const Vec2 to_thumb = thumb_tip - *centre, to_fingers = finger_tips - *centre;
+        EXPECT_LT(to_thumb.x * to_fingers.x + to_thumb.y * to_fingers.y, 0)
+            << "frame " << f.number << ": the block is not between the thumb and the fingers";
     }
-    EXPECT_EQ(checked, int(frames.size()) * 12);
+    EXPECT_EQ(checked, int(frames.size()) * 16);
 }
 
 namespace {
