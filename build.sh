@@ -20,6 +20,17 @@ PACKAGES=(cmake ninja-build g++ pkg-config
 # Only for ./build.sh fuzz: clang with libFuzzer and its sanitizer runtimes.
 FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 
+# ccache, when installed, for every tree. CCACHE_BASEDIR (unless the caller set one) makes the
+# compile commands' paths relative, so clones of the repository in other directories (CI's
+# clean clones) share the cache; the -g1 trees map their directory to "." in the debug info
+# (-fdebug-prefix-map) for the same reason. Objects whose flags name absolute paths (the tests'
+# BLANCH_SOURCE_DIR) are still compiled once per clone.
+LAUNCHER=()
+if command -v ccache >/dev/null; then
+  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+fi
+
 setup() {
   local missing=()
   for p in "${PACKAGES[@]}"; do
@@ -37,7 +48,7 @@ setup() {
 build() {
   setup
   if [ ! -f build/build.ninja ]; then
-    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}"
   fi
   cmake --build build --parallel "$(nproc)" "$@"
 }
@@ -49,12 +60,10 @@ sanitize() {
   setup
   if [ ! -f build-san/build.ninja ]; then
     local flags="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined"
-    flags+=" -fno-omit-frame-pointer"
-    local launcher=()
-    command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    flags+=" -fno-omit-frame-pointer -fdebug-prefix-map=$PWD=."
     cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
       -DCMAKE_CXX_FLAGS_SANITIZE="$flags -DNDEBUG" \
-      -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" "${launcher[@]}"
+      -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" "${LAUNCHER[@]}"
   fi
   export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
@@ -76,12 +85,10 @@ fuzz() {
   setup
   if [ ! -f build-fuzz/build.ninja ]; then
     local flags="-O1 -g1 -fsanitize=fuzzer-no-link,address,undefined"
-    flags+=" -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-    local launcher=()
-    command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    flags+=" -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fdebug-prefix-map=$PWD=."
     cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_COMPILER=clang++-14 \
       -DCMAKE_CXX_FLAGS_FUZZ="$flags -DNDEBUG" \
-      -DCMAKE_EXE_LINKER_FLAGS_FUZZ="-fsanitize=address,undefined" -DBLANCH_FUZZ=ON "${launcher[@]}"
+      -DCMAKE_EXE_LINKER_FLAGS_FUZZ="-fsanitize=address,undefined" -DBLANCH_FUZZ=ON "${LAUNCHER[@]}"
   fi
   local targets=() t
   for n in "${only[@]}"; do
