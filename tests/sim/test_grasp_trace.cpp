@@ -8,13 +8,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "core/embree_scene.h"
 #include "core/image.h"
+#include "core/subdivision.h"
 #include "renders/trace_render.h"
 #include "scenes/camera_preset.h"
 #include "scenes/force_trace.h"
@@ -175,6 +178,43 @@ bool segment_hits_box(Vec3 from, Vec3 to, const ObjectPose& pose, Vec3 h) {
     return true;
 }
 
+/// The fraction of the skin around each digit's distal phalanx (the once-subdivided surface's
+/// vertices within 12 mm of its distal-joint-to-tip segment and nearer it than any other
+/// digit's) that the camera sees: neither the hand nor the object lies on the line of sight.
+std::array<float, 5> distal_skin_in_view(const GltfAsset& asset, const Pose& pose, Vec3 eye,
+                                         const ObjectPose& object, Vec3 h) {
+    const char* digits[] = {"thumb", "index-finger", "middle-finger", "ring-finger",
+                            "pinky-finger"};
+    std::vector<Mat4> world = joint_world_transforms(asset, pose);
+    Vec3 a[5], b[5];
+    for (int d = 0; d < 5; ++d) {
+        a[d] = world[size_t(joint_index(asset, std::string(digits[d]) + "-phalanx-distal"))]
+                   .translation_part();
+        b[d] =
+            world[size_t(joint_index(asset, std::string(digits[d]) + "-tip"))].translation_part();
+    }
+    auto distance = [&](Vec3 p, int d) {
+        const Vec3 s = b[d] - a[d];
+        const float t = std::clamp(dot(p - a[d], s) / dot(s, s), 0.0f, 1.0f);
+        return length(p - (a[d] + s * t));
+    };
+    EmbreeScene hand(refine_mesh(skin_mesh(asset, pose), std::nullopt, 1));
+    std::array<int, 5> near{}, seen{};
+    for (Vec3 p : hand.mesh().positions) {
+        int d = 0;
+        for (int e = 1; e < 5; ++e)
+            if (distance(p, e) < distance(p, d)) d = e;
+        if (distance(p, d) > 0.012f) continue;
+        ++near[size_t(d)];
+        const float l = length(p - eye);
+        Ray r{eye, (p - eye) / l, 0.0f, l - 5e-4f};
+        if (!hand.occluded(r) && !segment_hits_box(eye, p, object, h)) ++seen[size_t(d)];
+    }
+    std::array<float, 5> f{};
+    for (size_t d = 0; d < 5; ++d) f[d] = near[d] ? float(seen[d]) / float(near[d]) : 0.0f;
+    return f;
+}
+
 }  // namespace
 
 TEST(SimGrasp, SideViewSeesThePinchThumbAndFingertipsPastTheObject) {
@@ -184,8 +224,9 @@ TEST(SimGrasp, SideViewSeesThePinchThumbAndFingertipsPastTheObject) {
     // seen from inside) and hid the fingertips; turned 25 degrees toward the fingers' nails,
     // the fingers were in front of it but the thumb behind it (README's side sheet). At every
     // frame of the grip-ramp sequence, the line of sight to the last three quarters of each of
-    // the four distal phalanges misses the block, each of those points is in frame, and in the
-    // image the block's centre lies between the thumb tip and the fingertips.
+    // the four distal phalanges misses the block, each of those points is in frame, in the
+    // image the block's centre lies between the thumb tip and the fingertips, and some of the
+    // thumb's and the index's distal skin is in view.
     SimResult r = simulate(scenario("grip-ramp.json"), hand_asset());
     ForceTrace t = parse_trace(trace_text(r), "sim.jsonl", joint_names(hand_asset()));
     Pose rest;
@@ -227,6 +268,16 @@ TEST(SimGrasp, SideViewSeesThePinchThumbAndFingertipsPastTheObject) {
         }
         auto centre = project_to_film(*cam, w, ht, f.object_pose->position_m);
         ASSERT_TRUE(centre.has_value());
+        const std::array<float, 5> skin =
+            distal_skin_in_view(hand_asset(), f.pose, cam->from, *f.object_pose, h);
+        std::printf("frame %d: distal skin in view: thumb %.2f index %.2f middle %.2f ring %.2f\n",
+                    f.number, skin[0], skin[1], skin[2], skin[3]);
+        // The pads that make the pinch are seen, not only clear of the block: the hand hides
+        // neither the thumb's distal skin nor the index's (measured at least 0.20 and 0.33 of
+        // it, about half being the far side; the index stands in front of the middle, 0.07 to
+        // 0.46, and the ring, 0 on the plateau).
+        EXPECT_GE(skin[0], 0.15f) << "frame " << f.number << ": the thumb is hidden";
+        EXPECT_GE(skin[1], 0.15f) << "frame " << f.number << ": the index is hidden";
         const Vec2 to_thumb = thumb_tip - *centre, to_fingers = finger_tips - *centre;
         EXPECT_LT(to_thumb.x * to_fingers.x + to_thumb.y * to_fingers.y, 0)
             << "frame " << f.number << ": the block is not between the thumb and the fingers";
