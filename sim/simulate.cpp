@@ -205,9 +205,25 @@ std::array<double, 5> tracking_error(const SimResult& r, double t0_s, double t1_
 }
 
 std::pair<double, double> tracking_window(const SimResult& r) {
-    double end = r.samples.empty() ? 0 : r.samples.back().t_s;
-    if (r.tracking_until_s) end = std::min(end, *r.tracking_until_s);
-    return {end - 0.5, end};
+    if (r.samples.empty()) return {0, 0};
+    const double until = r.tracking_until_s.value_or(r.samples.back().t_s);
+    // The longest run of records at one grip while tracking (the higher grip on a tie).
+    double best_t0 = 0, best_t1 = -1, best_grip = -1;
+    for (size_t i = 0; i < r.samples.size();) {
+        size_t j = i;
+        while (j + 1 < r.samples.size() && r.samples[j + 1].grip_n == r.samples[i].grip_n &&
+               r.samples[j + 1].t_s <= until)
+            ++j;
+        const double t0 = r.samples[i].t_s, t1 = std::min(r.samples[j].t_s, until);
+        const double len = t1 - t0, best = best_t1 - best_t0;
+        if (t0 <= until &&
+            (len > best + 1e-9 || (len > best - 1e-9 && r.samples[i].grip_n > best_grip))) {
+            best_t0 = t0, best_t1 = t1, best_grip = r.samples[i].grip_n;
+        }
+        i = j + 1;
+    }
+    if (best_t1 < best_t0) best_t0 = best_t1 = until;
+    return {std::max(best_t0, best_t1 - 0.5), best_t1};
 }
 
 double object_drop_m(const SimResult& r) {

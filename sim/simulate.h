@@ -77,8 +77,9 @@ SimResult simulate(const Scenario& scenario, const GltfAsset& asset, const Joint
 /// when no sample falls in the window.
 std::array<double, 5> tracking_error(const SimResult& r, double t0_s, double t1_s);
 
-/// The window the CLI reports tracking over: the last half second of tracking (before
-/// `tracking_until_s`, else of the run).
+/// The window the CLI reports tracking over: the last half second of the longest run of
+/// records at one grip while tracking (before `tracking_until_s`; the higher grip on a tie):
+/// grip-ramp's plateau, not its release.
 std::pair<double, double> tracking_window(const SimResult& r);
 
 /// Distance the object's centre fell along gravity between the first and last sample (m).

@@ -155,6 +155,10 @@ TEST(SimTargets, EveryScenarioTracksItsLoggedTargetsOnItsPlateau) {
         s.duration_s = c.duration_s;
         SimResult r = simulate(s, hand_asset());
         const std::array<double, 5> e = tracking_error(r, c.t0_s, c.t1_s);
+        // What blanch simulate reports: the plateau's last half second.
+        const auto [w0, w1] = tracking_window(r);
+        EXPECT_NEAR(w1, c.t1_s, 1e-9) << c.file;
+        EXPECT_NEAR(w0, c.t1_s - 0.5, 1e-9) << c.file;
         int asked = 0;
         for (size_t d = 0; d < 5; ++d) {
             std::printf("%s %.1f-%.1f s, %s: %+.1f %%\n", c.file, c.t0_s, c.t1_s, kFingerNames[d],
