@@ -1,15 +1,22 @@
 # One GoogleTest binary per layer (tests/<layer>/*.cpp), plus end-to-end CLI tests in tests/e2e.
 include(GoogleTest)
+
+# The configure-time paths the tests need (support/test_paths.h) are compile definitions of this
+# one small library only: in every test file's flags they would differ per checkout, and clean
+# clones in other directories (CI's) would compile every test again instead of hitting ccache.
+add_library(blanch_test_paths STATIC support/test_paths.cpp)
+target_include_directories(blanch_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(blanch_test_paths PRIVATE
+  BLANCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLANCH_BINARY="$<TARGET_FILE:blanch>"
+  BLANCH_BUILD_DIR="${CMAKE_BINARY_DIR}" BLANCH_CMAKE="${CMAKE_COMMAND}"
+  BLANCH_PROJECT_VERSION="${PROJECT_VERSION}")
+
 foreach(layer core bsdf fitting scenes renders)
   file(GLOB LAYER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(LAYER_TESTS)
     add_executable(test_${layer} ${LAYER_TESTS})
-    target_link_libraries(test_${layer} PRIVATE blanch_renders GTest::gtest_main)
+    target_link_libraries(test_${layer} PRIVATE blanch_test_paths blanch_renders GTest::gtest_main)
     target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(test_${layer} PRIVATE
-      BLANCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLANCH_BINARY="$<TARGET_FILE:blanch>"
-      BLANCH_BUILD_DIR="${CMAKE_BINARY_DIR}" BLANCH_CMAKE="${CMAKE_COMMAND}"
-      BLANCH_PROJECT_VERSION="${PROJECT_VERSION}")
     add_dependencies(test_${layer} blanch)
     gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()
@@ -19,10 +26,9 @@ endforeach()
 if(TARGET blanch_sim)
   file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
   add_executable(test_sim ${SIM_TESTS})
-  target_link_libraries(test_sim PRIVATE blanch_sim blanch_renders GTest::gtest_main)
+  target_link_libraries(test_sim PRIVATE blanch_test_paths blanch_sim blanch_renders
+                        GTest::gtest_main)
   target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_sim PRIVATE
-    BLANCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BLANCH_BINARY="$<TARGET_FILE:blanch>")
   add_dependencies(test_sim blanch)
   gtest_discover_tests(test_sim WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endif()

@@ -9,6 +9,9 @@
 #include "core/image.h"
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 namespace fs = std::filesystem;
 
@@ -26,9 +29,9 @@ TEST(BadImage, TruncatedPngIsOneErrorWithoutLibpngNoise) {
     EXPECT_EQ(blanch::read_image(good).width, 64);
 
     fs::path job = dir / "env.json";
-    std::ofstream(job) << "{\"scene\": \"" BLANCH_SOURCE_DIR
-                          "/scenes/assets/hand/right.glb\", \"environment\": {\"map\": \""
-                       << cut << "\"}}";
+    std::ofstream(job) << "{\"scene\": \"" << source_dir()
+                       << "/scenes/assets/hand/right.glb\", \"environment\": {\"map\": \"" << cut
+                       << "\"}}";
     auto r = blanch::testing::run_blanch("info " + job.string());
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_EQ(r.err.rfind("blanch: error: " + cut + ": truncated PNG", 0), 0u) << r.err;

@@ -11,14 +11,17 @@
 #include "core/image.h"
 #include "core/subdivision.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRightHand = BLANCH_SOURCE_DIR "/scenes/assets/hand/right.glb";
-const std::string kLeftHand = BLANCH_SOURCE_DIR "/scenes/assets/hand/left.glb";
+const std::string kRightHand = source_dir() + "/scenes/assets/hand/right.glb";
+const std::string kLeftHand = source_dir() + "/scenes/assets/hand/left.glb";
 
 fs::path scratch_dir() {
     return blanch::testing::scratch_dir("gltf");

@@ -19,6 +19,9 @@
 #include "fitting/photo.h"
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -372,9 +375,9 @@ TEST(PngReader, CutOrCorruptPngsLeftToOiioAreOneBlanchErrorWithoutLibpngNoise) {
         write_bytes(p, file);
         input_error(p);
         const fs::path job = scratch(name + ".json");
-        std::ofstream(job) << "{\"scene\": \"" BLANCH_SOURCE_DIR
-                              "/scenes/assets/hand/right.glb\", \"environment\": {\"map\": \""
-                           << p << "\"}}";
+        std::ofstream(job) << "{\"scene\": \"" << source_dir()
+                           << "/scenes/assets/hand/right.glb\", \"environment\": {\"map\": \"" << p
+                           << "\"}}";
         const blanch::testing::CliResult r = blanch::testing::run_blanch("info " + job.string());
         EXPECT_EQ(r.code, 2) << r.err;
         EXPECT_EQ(r.err.rfind("blanch: error: " + p + ": ", 0), 0u) << r.err;

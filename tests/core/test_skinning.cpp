@@ -15,13 +15,16 @@
 #include "core/skinning.h"
 #include "core/transform.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRightHand = BLANCH_SOURCE_DIR "/scenes/assets/hand/right.glb";
+const std::string kRightHand = source_dir() + "/scenes/assets/hand/right.glb";
 
 void expect_near(Vec3 a, Vec3 b, float tol) {
     EXPECT_NEAR(a.x, b.x, tol);

@@ -9,12 +9,15 @@
 #include "core/gltf.h"
 #include "core/skinning.h"
 #include "core/subdivision.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 
 namespace {
 
-const std::string kRightHand = BLANCH_SOURCE_DIR "/scenes/assets/hand/right.glb";
+const std::string kRightHand = source_dir() + "/scenes/assets/hand/right.glb";
 
 const ControlMesh& hand() {
     static const ControlMesh mesh = skin_mesh(load_gltf(kRightHand));

@@ -12,6 +12,7 @@
 
 #include "fitting/synth.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
 
 namespace blanch::fitting::fixture {
 
@@ -51,7 +52,7 @@ struct CommandResult {
 /// Runs `blanch <args>` through the shell.
 inline CommandResult run_blanch(const std::string& args) {
     CommandResult r;
-    std::string cmd = std::string("\"") + BLANCH_BINARY + "\" " + args + " 2>&1";
+    std::string cmd = std::string("\"") + blanch::testing::blanch_binary() + "\" " + args + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     if (!p) return r;
     char buf[4096];

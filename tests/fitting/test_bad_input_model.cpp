@@ -9,7 +9,10 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "fitting/fit.h"
+#include "support/test_paths.h"
 #include "synth_fixture.h"
+
+using blanch::testing::blanch_binary;
 
 namespace fs = std::filesystem;
 using namespace blanch::fitting;
@@ -148,7 +151,7 @@ TEST(ModelAtomicity, AFitFailingAtAnyFileLeavesTheOldModelByteIdentical) {
         std::string dir = good_model_copy(std::string("fail_") + file);
         auto before = folder_bytes(dir);
         std::string cmd = std::string("BLANCH_TEST_FAIL_WRITE=") + dir + "/" + file + " \"" +
-                          BLANCH_BINARY + "\" fit \"" + set + "\" -o \"" + dir +
+                          blanch_binary() + "\" fit \"" + set + "\" -o \"" + dir +
                           "\" --resolution 24 --no-report -q >/dev/null 2>&1";
         int status = std::system(cmd.c_str());
         EXPECT_NE(WEXITSTATUS(status), 0) << file;

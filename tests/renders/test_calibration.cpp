@@ -12,6 +12,9 @@
 #include "renders/render_image.h"
 #include "scenes/job.h"
 #include "scenes/scene.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 using namespace blanch::testing;
@@ -116,7 +119,7 @@ namespace {
 
 Rgb furnace_median_ratio(const std::string& mode, int spp, const std::string& calibration) {
     // The built-in job is the data folder's jobs/default.json, its paths relative to that folder.
-    const std::string data_dir = BLANCH_SOURCE_DIR "/scenes";
+    const std::string data_dir = source_dir() + "/scenes";
     nlohmann::json doc = nlohmann::json::parse(read_text_file(data_dir + "/jobs/default.json"));
     doc["lights"] = nlohmann::json::array();
     doc["environment"] = {{"radiance", {1, 1, 1}}};

@@ -10,6 +10,9 @@
 #include "core/image.h"
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 namespace fs = std::filesystem;
 
@@ -29,8 +32,7 @@ void write(const fs::path& p, const std::string& text) {
 }
 
 std::string job_with(const std::string& extra, const std::string& scene = "") {
-    std::string s =
-        scene.empty() ? std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb" : scene;
+    std::string s = scene.empty() ? source_dir() + "/scenes/assets/hand/right.glb" : scene;
     return "{\"scene\": \"" + s + "\", \"render\": {\"width\": 16, \"height\": 16, \"spp\": 1}" +
            extra + "}";
 }
@@ -89,8 +91,7 @@ TEST(CliRender, BadInputExitsTwoNamingTheFile) {
     // Zero resolution.
     EXPECT_EQ(run("render -q --res 0x10").code, 2);
     // Truncated .glb.
-    std::ifstream in(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb",
-                     std::ios::binary);
+    std::ifstream in(source_dir() + "/scenes/assets/hand/right.glb", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(d / "cut.glb", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
     write(d / "cut.json", job_with("", (d / "cut.glb").string()));

@@ -16,6 +16,10 @@
 #include "core/image.h"
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::project_version;
+using blanch::testing::source_dir;
 
 namespace fs = std::filesystem;
 using blanch::testing::CliResult;
@@ -75,7 +79,7 @@ std::set<std::string> help_options(const std::string& help) {
 // every pixel of the beauty is exactly `grey`.
 fs::path grey_job(const fs::path& dir, double grey, const std::string& name = "grey.json") {
     fs::path p = dir / name;
-    std::ofstream(p) << "{\"scene\": \"" << BLANCH_SOURCE_DIR
+    std::ofstream(p) << "{\"scene\": \"" << source_dir()
                      << "/scenes/assets/hand/right.glb\", \"subdivision\": {\"level\": 0}, "
                         "\"camera\": {\"from\": [0, 0, 1], \"at\": [0, 0, 2]}, \"lights\": [], "
                         "\"environment\": {\"radiance\": ["
@@ -155,7 +159,7 @@ TEST(CliHelp, VersionAndDidYouMean) {
     fs::path cwd = blanch::testing::scratch_dir("usability");
     CliResult v = run_blanch_in(cwd, "--version");
     EXPECT_EQ(v.code, 0);
-    EXPECT_EQ(v.out.rfind(std::string("blanch ") + BLANCH_PROJECT_VERSION, 0), 0u) << v.out;
+    EXPECT_EQ(v.out.rfind(std::string("blanch ") + project_version(), 0), 0u) << v.out;
     CliResult c = run_blanch_in(cwd, "rendr");
     EXPECT_EQ(c.code, 2);
     EXPECT_NE(c.err.find("did you mean 'render'"), std::string::npos) << c.err;
@@ -249,7 +253,7 @@ TEST(CliOutputs, DefaultOutputIsNamedAfterTheJobInTheWorkingDirectoryAndReplacin
 
 TEST(CliJobs, TheSampleJobsRunAndTheBuiltInJobIsScenesJobsDefault) {
     fs::path d = fresh_dir("jobs");
-    const std::string jobs = std::string(BLANCH_SOURCE_DIR) + "/scenes/jobs/";
+    const std::string jobs = source_dir() + "/scenes/jobs/";
     for (const std::string name : {"default", "diffuse", "subsurface", "grasp", "grasp_side"}) {
         CliResult r = run_blanch_in(
             d, "render -q --res 10x8 --spp 1 " + jobs + name + ".json -o " + name + ".exr");

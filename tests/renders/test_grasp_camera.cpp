@@ -10,12 +10,15 @@
 #include "scenes/job.h"
 #include "scenes/scene.h"
 #include "scenes/viscosity_filter.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 
 namespace {
 
-const std::string kHand = BLANCH_SOURCE_DIR "/scenes/assets/hand/right.glb";
+const std::string kHand = source_dir() + "/scenes/assets/hand/right.glb";
 
 Job job_with_camera(const std::string& camera) {
     return parse_job("{\"scene\": \"" + kHand + "\", \"camera\": " + camera +

@@ -9,6 +9,11 @@
 
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::build_dir;
+using blanch::testing::cmake_command;
+using blanch::testing::source_dir;
 
 namespace fs = std::filesystem;
 using blanch::testing::CliResult;
@@ -19,7 +24,7 @@ namespace {
 // Every file under the source tree except the build trees and .git, with its mtime and size.
 std::map<std::string, std::pair<fs::file_time_type, uintmax_t>> listing(const fs::path& root) {
     std::map<std::string, std::pair<fs::file_time_type, uintmax_t>> files;
-    const fs::path build = fs::weakly_canonical(BLANCH_BUILD_DIR);
+    const fs::path build = fs::weakly_canonical(build_dir());
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
          ++it) {
         const fs::path p = it->path();
@@ -41,9 +46,9 @@ TEST(Install, InstalledBlanchRunsFromAnyFolderAndLeavesTheSourceTreeAlone) {
     const fs::path tmp = blanch::testing::scratch_dir("install", true);
     const fs::path prefix = tmp / "prefix", work = tmp / "work";
     fs::create_directories(work);
-    const auto before = listing(BLANCH_SOURCE_DIR);
+    const auto before = listing(source_dir());
 
-    std::string cmd = std::string("'") + BLANCH_CMAKE + "' --install '" + BLANCH_BUILD_DIR +
+    std::string cmd = std::string("'") + cmake_command() + "' --install '" + build_dir() +
                       "' --prefix '" + prefix.string() + "' >" + (tmp / "install.log").string() +
                       " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << blanch::testing::slurp(tmp / "install.log");
@@ -89,6 +94,6 @@ TEST(Install, InstalledBlanchRunsFromAnyFolderAndLeavesTheSourceTreeAlone) {
     EXPECT_NE(r.code, 0);
     EXPECT_NE(r.err.find("BLANCH_DATA"), std::string::npos) << r.err;
 
-    EXPECT_TRUE(listing(BLANCH_SOURCE_DIR) == before) << "the source tree changed";
+    EXPECT_TRUE(listing(source_dir()) == before) << "the source tree changed";
     fs::remove_all(tmp);
 }

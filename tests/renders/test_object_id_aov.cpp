@@ -8,6 +8,9 @@
 #include "renders/render_image.h"
 #include "scenes/job.h"
 #include "scenes/scene.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 
@@ -21,7 +24,7 @@ int channel(const Image& img, const std::string& name) {
 }  // namespace
 
 TEST(ObjectIdAov, HandPixelsAreOneBackgroundZeroAndTheObjectMaterialTwo) {
-    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
+    Job job = default_job(source_dir() + "/scenes");
     job.render.width = 48;
     job.render.height = 48;
     job.render.spp = 1;

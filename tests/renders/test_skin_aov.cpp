@@ -8,11 +8,14 @@
 #include "renders/render_image.h"
 #include "scenes/job.h"
 #include "scenes/scene.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 
 TEST(SkinAov, ShaderAlbedoAovIsFigure10AtEveryPixelsHit) {
-    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
+    Job job = default_job(source_dir() + "/scenes");
     job.render.width = 96;
     job.render.height = 96;
     job.render.spp = 1;
@@ -24,7 +27,7 @@ TEST(SkinAov, ShaderAlbedoAovIsFigure10AtEveryPixelsHit) {
     Image film = render_image(scene, job.render, o).film;
 
     // The model and textures the material was built from (cached in the job's resources).
-    std::string model_dir = std::string(BLANCH_SOURCE_DIR) + "/scenes/models/default";
+    std::string model_dir = source_dir() + "/scenes/models/default";
     auto model = job.skin_resources->model(model_dir);
     auto tex = job.skin_resources->textures(model_dir, asset, 1024, "", "");
     auto y = finger_coefficients(*model, job.forces_n);

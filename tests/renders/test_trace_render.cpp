@@ -24,6 +24,9 @@
 #include "scenes/viscosity_filter.h"
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 namespace fs = std::filesystem;
@@ -36,7 +39,7 @@ fs::path scratch(const std::string& name) {
 
 /// The built-in skin job, tiny and quick.
 Job tiny_job() {
-    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
+    Job job = default_job(source_dir() + "/scenes");
     job.render.width = 24;
     job.render.height = 18;
     job.render.spp = 2;
@@ -444,7 +447,7 @@ namespace {
 /// force spline's times (1 + 0.1 cop_x / mm), saved in `dir`; a job (the default job's view,
 /// tiny) that uses it.
 Job contact_model_job(const fs::path& dir) {
-    fitting::FingertipModel m = fitting::load_model(BLANCH_SOURCE_DIR "/scenes/models/default");
+    fitting::FingertipModel m = fitting::load_model(source_dir() + "/scenes/models/default");
     std::vector<std::vector<double>> x;
     std::vector<fitting::Coefficients> y;
     for (double f : {0.0, 2.0, 4.0, 6.0, 8.0, 11.0})
@@ -461,7 +464,7 @@ Job contact_model_job(const fs::path& dir) {
                                             x, y, {1.0, 1.0}, 0.0);
     m.contact = cm;
     fitting::save_model(m, (dir / "model").string());
-    std::ifstream in(BLANCH_SOURCE_DIR "/scenes/jobs/default.json");
+    std::ifstream in(source_dir() + "/scenes/jobs/default.json");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     auto replace = [&](const std::string& from, const std::string& to) {
         size_t at = text.find(from);
@@ -470,7 +473,7 @@ Job contact_model_job(const fs::path& dir) {
     };
     replace("\"../models/default\"", "\"" + (dir / "model").string() + "\"");
     replace("\"../assets/hand/right.glb\"",
-            "\"" BLANCH_SOURCE_DIR "/scenes/assets/hand/right.glb\"");
+            "\"" + source_dir() + "/scenes/assets/hand/right.glb\"");
     Job job = parse_job(text, (dir / "job.json").string(), dir.string());
     job.render.width = job.render.height = 48;
     job.render.spp = 1;
@@ -614,7 +617,7 @@ TEST(TraceRender, GraspLogThroughTheJobsCameraSaysHowToFrameIt) {
     EXPECT_TRUE(r.camera.has_value());
     for (const std::string& n : r.notes) EXPECT_EQ(n.find("--camera-preset"), std::string::npos);
 
-    const std::string trace_job = std::string(BLANCH_SOURCE_DIR) + "/scenes/jobs/trace.json";
+    const std::string trace_job = source_dir() + "/scenes/jobs/trace.json";
     const std::string base = "trace " + trace_job + " -q --res 16x12 --spp 1 --frames 1-1 --log " +
                              log.string() + " -o " + (dir / "cli").string();
     auto first = blanch::testing::run_blanch(base);

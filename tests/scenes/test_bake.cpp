@@ -20,6 +20,9 @@
 #include "fitting/model.h"
 #include "scenes/bake.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 namespace fs = std::filesystem;
 using namespace blanch;
@@ -27,7 +30,7 @@ using namespace blanch;
 namespace {
 
 std::string hand(const char* side) {
-    return std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/" + side + ".glb";
+    return source_dir() + "/scenes/assets/hand/" + side + ".glb";
 }
 
 float smooth(float e0, float e1, float x) {

@@ -15,16 +15,19 @@
 #include "scenes/skin_resources.h"
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 using namespace blanch;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kModel = std::string(BLANCH_SOURCE_DIR) + "/scenes/models/default";
+const std::string kModel = source_dir() + "/scenes/models/default";
 
 struct Fixture {
-    GltfAsset asset = load_gltf(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb");
+    GltfAsset asset = load_gltf(source_dir() + "/scenes/assets/hand/right.glb");
     SkinResources resources;
     std::shared_ptr<const fitting::FingertipModel> model = resources.model(kModel);
     std::shared_ptr<const SkinTextures> tex = resources.textures(kModel, asset, 512, "", "");

@@ -13,6 +13,9 @@
 #include "support/cli_run.h"
 #include "support/cpu_budget.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 namespace blanch::sim {
 namespace {
@@ -20,8 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const GltfAsset& hand() {
-    static const GltfAsset a =
-        load_gltf(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb");
+    static const GltfAsset a = load_gltf(source_dir() + "/scenes/assets/hand/right.glb");
     return a;
 }
 

@@ -27,6 +27,9 @@
 #include "sim/scenario.h"
 #include "sim/simulate.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 namespace blanch::sim {
 namespace {
@@ -34,13 +37,12 @@ namespace {
 namespace fs = std::filesystem;
 
 const GltfAsset& hand_asset() {
-    static const GltfAsset a =
-        load_gltf(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb");
+    static const GltfAsset a = load_gltf(source_dir() + "/scenes/assets/hand/right.glb");
     return a;
 }
 
 Scenario scenario(const std::string& name) {
-    return load_scenario(std::string(BLANCH_SOURCE_DIR) + "/scenes/scenarios/" + name);
+    return load_scenario(source_dir() + "/scenes/scenarios/" + name);
 }
 
 fs::path scratch(const std::string& name) {
@@ -88,7 +90,7 @@ TEST(SimGrasp, RenderedFrameShowsTheObjectWhereTheSimulationPutIt) {
     fs::path log = dir / "grip.jsonl";
     write_trace(log.string(), r);
 
-    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
+    Job job = default_job(source_dir() + "/scenes");
     job.camera.reset();
     job.camera_preset = CameraPreset::GraspSide;  // frames the object too
     job.render.width = 64;
@@ -141,7 +143,7 @@ TEST(SimGrasp, RenderedFrameShowsTheObjectWhereTheSimulationPutIt) {
     // A CSV trace without an object renders as before: no object pixels.
     fs::path csv = dir / "plain.csv";
     { std::ofstream(csv) << "time_s,index\n0,1\n0.1,2\n"; }
-    Job plain = default_job(BLANCH_SOURCE_DIR "/scenes");
+    Job plain = default_job(source_dir() + "/scenes");
     plain.render = job.render;
     plain.subdivision_level = 1;
     o.log_path = csv.string();
@@ -233,7 +235,7 @@ TEST(SimGrasp, SideViewSeesThePinchThumbAndFingertipsPastTheObject) {
     for (const std::string& j : trace_joint_names(t))
         rest[j] = joint_rest_rotation(hand_asset(), j);
     std::vector<TraceFrame> frames = sample_trace(t, filter_forces(t), 2, rest);
-    Job job = default_job(BLANCH_SOURCE_DIR "/scenes");
+    Job job = default_job(source_dir() + "/scenes");
     job.camera.reset();
     job.camera_preset = CameraPreset::GraspSide;
     auto cam = trace_camera(job, hand_asset(), frames, t);

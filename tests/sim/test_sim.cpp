@@ -23,18 +23,20 @@
 #include "sim/simulate.h"
 #include "support/cli_run.h"
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+using blanch::testing::source_dir;
 
 namespace blanch::sim {
 namespace {
 
 const GltfAsset& hand_asset() {
-    static const GltfAsset a =
-        load_gltf(std::string(BLANCH_SOURCE_DIR) + "/scenes/assets/hand/right.glb");
+    static const GltfAsset a = load_gltf(source_dir() + "/scenes/assets/hand/right.glb");
     return a;
 }
 
 Scenario constant_grip(double grip_n, double duration_s) {
-    Scenario s = load_scenario(std::string(BLANCH_SOURCE_DIR) + "/scenes/scenarios/grip-ramp.json");
+    Scenario s = load_scenario(source_dir() + "/scenes/scenarios/grip-ramp.json");
     s.grip = {{0.0, grip_n}};
     s.duration_s = duration_s;
     return s;
@@ -92,8 +94,7 @@ double late_finger_flexion_deg(const SimResult& r) {
 
 TEST(SimGrip, FingerFlexionGrowsWithGrip) {
     // Figure 13: a stronger grip closes the hand further (the pads compress), monotonically.
-    const std::string cylinder =
-        std::string(BLANCH_SOURCE_DIR) + "/scenes/scenarios/cylinder-grip.json";
+    const std::string cylinder = source_dir() + "/scenes/scenarios/cylinder-grip.json";
     for (const std::string& object : {std::string("box"), std::string("cylinder")}) {
         double first = 0, prev = -1e9;
         for (double g : {2.0, 3.5, 5.0, 7.0}) {
@@ -114,8 +115,7 @@ TEST(SimGrip, FingerFlexionGrowsWithGrip) {
 }
 
 TEST(SimCylinder, EveryDigitPressesAndTheRodStaysTwoSeconds) {
-    Scenario s =
-        load_scenario(std::string(BLANCH_SOURCE_DIR) + "/scenes/scenarios/cylinder-grip.json");
+    Scenario s = load_scenario(source_dir() + "/scenes/scenarios/cylinder-grip.json");
     ASSERT_EQ(s.object.type, ObjectSpec::Type::Cylinder);
     s.duration_s = 2.0;
     SimResult r = simulate(s, hand_asset());
@@ -137,7 +137,7 @@ TEST(SimCylinder, EveryDigitPressesAndTheRodStaysTwoSeconds) {
 }
 
 Scenario shipped(const std::string& name) {
-    return load_scenario(std::string(BLANCH_SOURCE_DIR) + "/scenes/scenarios/" + name);
+    return load_scenario(source_dir() + "/scenes/scenarios/" + name);
 }
 
 // Issue 14: each shipped scenario's controller reaches the targets it logs, within 10 % for

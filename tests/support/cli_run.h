@@ -12,6 +12,7 @@
 #include <string>
 
 #include "support/scratch_dir.h"
+#include "support/test_paths.h"
 
 namespace blanch::testing {
 
@@ -38,8 +39,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline CliResult run_blanch(const std::string& args) {
     namespace fs = std::filesystem;
     fs::path errf = scratch_root() / "cli_stderr.txt";
-    std::string cmd =
-        std::string(BLANCH_BINARY) + " " + args + " 2>" + errf.string() + " >/dev/null";
+    std::string cmd = blanch_binary() + " " + args + " 2>" + errf.string() + " >/dev/null";
     double cpu0 = children_cpu_seconds();
     int status = std::system(cmd.c_str());
     double cpu = children_cpu_seconds() - cpu0;
@@ -50,8 +50,7 @@ inline CliResult run_blanch(const std::string& args) {
 inline std::string run_blanch_stdout(const std::string& args) {
     namespace fs = std::filesystem;
     fs::path outf = scratch_root() / "cli_stdout.txt";
-    std::string cmd =
-        std::string(BLANCH_BINARY) + " " + args + " >" + outf.string() + " 2>/dev/null";
+    std::string cmd = blanch_binary() + " " + args + " >" + outf.string() + " 2>/dev/null";
     [[maybe_unused]] int status = std::system(cmd.c_str());
     return slurp(outf);
 }
@@ -59,7 +58,7 @@ inline std::string run_blanch_stdout(const std::string& args) {
 /// Runs `<binary> <args>` in the folder `cwd` (binary: the build's blanch unless given; a
 /// shell word list, e.g. "env X=1 /path/blanch"), capturing stdout and stderr.
 inline CliResult run_blanch_in(const std::filesystem::path& cwd, const std::string& args,
-                               const std::string& binary = BLANCH_BINARY) {
+                               const std::string& binary = blanch_binary()) {
     namespace fs = std::filesystem;
     static std::atomic<int> counter{0};
     const std::string tag = std::to_string(counter++);
@@ -77,7 +76,7 @@ inline CliResult run_blanch_in(const std::filesystem::path& cwd, const std::stri
 
 /// Starts `blanch <args>` (a shell word list; redirections allowed) without waiting: its pid.
 inline pid_t start_blanch(const std::string& args) {
-    const std::string cmd = "exec " + std::string(BLANCH_BINARY) + " " + args;
+    const std::string cmd = "exec " + blanch_binary() + " " + args;
     pid_t pid = fork();
     if (pid == 0) {
         execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
