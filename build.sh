@@ -23,8 +23,8 @@ FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 # ccache, when installed, for every tree. CCACHE_BASEDIR (unless the caller set one) makes the
 # compile commands' paths relative, so clones of the repository in other directories (CI's
 # clean clones) share the cache; the -g1 trees map their directory to "." in the debug info
-# (-fdebug-prefix-map) for the same reason. Objects whose flags name absolute paths (the tests'
-# BLANCH_SOURCE_DIR) are still compiled once per clone.
+# (-fdebug-prefix-map) for the same reason. Only tests/support/test_paths.cpp, whose flags hold
+# the configure-time paths, is compiled once per clone.
 LAUNCHER=()
 if command -v ccache >/dev/null; then
   LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
