@@ -183,6 +183,13 @@ struct Sizes {
     }
 };
 
+// The dash pattern of a dashed series' lines (plot and legend alike); cairo_set_dash(cr,
+// nullptr, 0, 0) turns it off.
+void set_series_dash(cairo_t* cr, const Sizes& z) {
+    const double dash[2] = {5 * z.s, 3.5 * z.s};
+    cairo_set_dash(cr, dash, 2, 0);
+}
+
 // The series' ink (lines and markers), clipped to the plot area; colour set by the caller
 // unless `colour` (then each series in its own colour).
 void draw_series(cairo_t* cr, const PlotSeries& s, const Mapping& m, const Sizes& z, bool colour) {
@@ -199,10 +206,7 @@ void draw_series(cairo_t* cr, const PlotSeries& s, const Mapping& m, const Sizes
     const bool lines = s.style != PlotSeries::Style::Points;
     const bool marks = s.style != PlotSeries::Style::Line;
     if (lines) {
-        if (s.dashed) {
-            const double dash[2] = {5 * z.s, 3.5 * z.s};
-            cairo_set_dash(cr, dash, 2, 0);
-        }
+        if (s.dashed) set_series_dash(cr, z);
         bool down = false;
         double lx = 0, ly = 0;
         for (size_t i = 0; i + 1 < n; ++i) {
@@ -339,10 +343,7 @@ void draw_legend(cairo_t* cr, const Legend& l, const Sizes& z) {
             set_colour(cr, s.color);
             if (s.style != PlotSeries::Style::Points) {
                 cairo_set_line_width(cr, z.line);
-                if (s.dashed) {
-                    const double dash[2] = {5 * z.s, 3.5 * z.s};
-                    cairo_set_dash(cr, dash, 2, 0);
-                }
+                if (s.dashed) set_series_dash(cr, z);
                 cairo_move_to(cr, sx, cy);
                 cairo_line_to(cr, sx + sample, cy);
                 cairo_stroke(cr);

@@ -72,13 +72,13 @@ Vec3 GripController::force_direction(const World& world, int f) const {
     return normalize(to_world(d, tip_body_[f], hand_.tips[f].normal_local, false));
 }
 
-std::vector<double> GripController::grip_torques(const World& world, double grip_n) const {
+std::vector<double> GripController::grip_torques(const World& world,
+                                                 const FingerForces& target) const {
     const mjModel* m = world.m();
     const mjData* d = world.d();
     std::vector<double> tau(hand_.hinges.size(), 0.0);
-    if (grip_n == 0) return tau;
+    if (std::all_of(target.begin(), target.end(), [](double t) { return t <= 0; })) return tau;
     std::vector<mjtNum> jacp(3 * size_t(m->nv));
-    const FingerForces target = targets(world, grip_n);
     for (int f = 0; f < 5; ++f) {
         Vec3 p = force_point(world, f), n = force_direction(world, f) * float(command_n(f, target));
         mjtNum point[3] = {p.x, p.y, p.z};
@@ -134,14 +134,15 @@ double GripController::command_n(int f, const FingerForces& target) const {
     return std::max(0.0, target[size_t(f)] + correction_n_[size_t(f)]);
 }
 
-std::vector<double> GripController::shifted_reference(const World& world, double grip_n) const {
-    std::vector<double> tau = grip_torques(world, grip_n), q = reference_;
+std::vector<double> GripController::shifted_reference(const World& world,
+                                                      const FingerForces& target) const {
+    std::vector<double> tau = grip_torques(world, target), q = reference_;
     for (size_t h = 0; h < q.size(); ++h) q[h] += tau[h] / hand_.hinges[h].kp_nm_per_rad;
     return q;
 }
 
-void GripController::apply(World& world, double grip_n) const {
-    std::vector<double> q_ref = shifted_reference(world, grip_n);
+void GripController::apply(World& world, const FingerForces& target) const {
+    std::vector<double> q_ref = shifted_reference(world, target);
     for (size_t h = 0; h < q_ref.size(); ++h)
         world.d()->qfrc_applied[dof_adr_[h]] =
             hand_.hinges[h].kp_nm_per_rad * (q_ref[h] - world.d()->qpos[qpos_adr_[h]]);

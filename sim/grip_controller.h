@@ -53,13 +53,13 @@ class GripController {
     double command_n(int finger, const FingerForces& targets) const;
     const std::array<double, 5>& shares() const { return shares_; }
 
-    /// Joint torques (per hinge, N m) J^T f of the desired fingertip forces for grip `grip_n`,
-    /// at the current state (mj_kinematics / mj_forward must have run).
-    std::vector<double> grip_torques(const World& world, double grip_n) const;
+    /// Joint torques (per hinge, N m) J^T f of the commanded fingertip forces for the step's
+    /// `targets` (targets()), at the current state (mj_kinematics / mj_forward must have run).
+    std::vector<double> grip_torques(const World& world, const FingerForces& targets) const;
     /// The PD reference shifted by the grip torques: q_ref + K^-1 J^T f (radians).
-    std::vector<double> shifted_reference(const World& world, double grip_n) const;
+    std::vector<double> shifted_reference(const World& world, const FingerForces& targets) const;
     /// Writes tau = K (q_ref' - q) to qfrc_applied for the hand's dofs (damping is the joints').
-    void apply(World& world, double grip_n) const;
+    void apply(World& world, const FingerForces& targets) const;
 
     /// The fingertip point the grip force acts at (world): the mean contact position of the
     /// digit's distal capsule with the object, else its pad centre; and the force direction:

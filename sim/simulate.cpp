@@ -152,7 +152,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
         mj_step1(m, d);  // kinematics and collision at time t
         mju_zero(d->qfrc_applied, m->nv);
         const FingerForces target = ctl.targets(w, grip);
-        ctl.apply(w, grip);
+        ctl.apply(w, target);
         if (sc.spring) apply_spring(*sc.spring, w, object_body, spring_start, t);
         // Sample this state before integrating: mj_step2 solves the contact forces at time t
         // and advances qpos, leaving d->contact, efc_force and xquat at time t.

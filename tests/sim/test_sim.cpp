@@ -271,7 +271,7 @@ TEST(SimGrip, JacobianTransposeMatchesVirtualWork) {
     mj_forward(w.m(), w.d());
     GripController ctl(hand, w, frame.preshape_rad);
     const double grip = 3.0;
-    std::vector<double> tau = ctl.grip_torques(w, grip);
+    std::vector<double> tau = ctl.grip_torques(w, ctl.targets(w, grip));
     // Virtual work: tau_h = sum_f F_f . d p_f / d q_h, with p_f the body-fixed pad points.
     std::array<Vec3, 5> force, local;
     std::array<int, 5> body;
