@@ -16,6 +16,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_lock.h"
 #include "core/image.h"
 #include "core/moved_light.h"
 #include "report/contact_sheet.h"
@@ -86,10 +87,11 @@ bool frame_finished(const std::string& exr_path, int width, int height) {
 
 bool FrameSettings::operator==(const FrameSettings& o) const {
     return width == o.width && height == o.height && spp == o.spp && max_depth == o.max_depth &&
-           seed == o.seed && mode == o.mode && job_hash == o.job_hash && frame == o.frame;
+           seed == o.seed && mode == o.mode && job_hash == o.job_hash && frame == o.frame &&
+           inputs == o.inputs;
 }
 
-FrameSettings frame_settings(const Job& job, const SequenceFrame& f) {
+FrameSettings frame_settings(const Job& job, const SequenceFrame& f, const InputHashes& inputs) {
     FrameSettings s;
     s.width = job.render.width;
     s.height = job.render.height;
@@ -105,8 +107,6 @@ FrameSettings frame_settings(const Job& job, const SequenceFrame& f) {
     if (job.camera_preset)
         hashed += std::string("\ncamera preset ") + camera_preset_name(*job.camera_preset) + " " +
                   std::to_string(job.camera_preset_fov_deg);
-    // So does denoising (the job's or --denoise): a raw frame is not a finished denoised one.
-    if (job.render.denoise) hashed += "\ndenoise";
     for (unsigned char c : hashed) {
         h ^= c;
         h *= 0x100000001b3ULL;
@@ -133,8 +133,29 @@ FrameSettings frame_settings(const Job& job, const SequenceFrame& f) {
         for (const auto& finger : y)
             for (float v : finger) frame << " " << v;
     }
+    // The pose, the held object and the camera the frame's record gives (a trace's joints and
+    // object pose; a turntable's camera from the job's, which the job hash covers).
+    for (const auto& [joint, q] : f.pose)
+        frame << "; " << joint << " " << q.x << " " << q.y << " " << q.z << " " << q.w;
+    if (f.object) {
+        const HeldObject& o = *f.object;
+        const Vec3 p = o.pose.position_m;
+        const Quat q = o.pose.rotation;
+        frame << "; object " << shape_name(o.shape.type) << " " << o.shape.size_mm.x << " "
+              << o.shape.size_mm.y << " " << o.shape.size_mm.z << " " << o.shape.radius_mm << " "
+              << o.shape.height_mm << " at " << p.x << " " << p.y << " " << p.z << " " << q.x << " "
+              << q.y << " " << q.z << " " << q.w;
+    }
+    if (f.camera) {
+        const CameraParams c = f.camera(CameraParams{});
+        frame << "; camera " << c.from.x << " " << c.from.y << " " << c.from.z << " " << c.at.x
+              << " " << c.at.y << " " << c.at.z << " " << c.up.x << " " << c.up.y << " " << c.up.z
+              << " " << c.fov_deg << " " << c.aperture_radius_m << " " << c.focus_distance_m;
+    }
+    if (f.lights_follow_camera) frame << "; lights follow the camera";
     frame << "; " << f.caption;
     s.frame = frame.str();
+    s.inputs = inputs;
     return s;
 }
 
@@ -145,9 +166,11 @@ std::string settings_path_for(const std::string& exr_path) {
 namespace {
 
 nlohmann::json settings_json(const FrameSettings& s) {
+    nlohmann::json inputs = nlohmann::json::object();
+    for (const auto& [name, hash] : s.inputs) inputs[name] = hash;
     return {{"width", s.width},       {"height", s.height},       {"spp", s.spp},
             {"seed", s.seed},         {"max_depth", s.max_depth}, {"mode", s.mode},
-            {"job_hash", s.job_hash}, {"frame", s.frame}};
+            {"job_hash", s.job_hash}, {"frame", s.frame},         {"inputs", inputs}};
 }
 
 }  // namespace
@@ -162,6 +185,15 @@ std::string settings_change(const std::string& exr_path, const FrameSettings& wa
     std::string changes;
     for (const auto& [key, value] : w.items()) {
         if (have.contains(key) && have[key] == value) continue;
+        if (key == "inputs") {
+            InputHashes was;
+            if (have.contains(key) && have[key].is_object())
+                for (const auto& [name, hash] : have[key].items())
+                    if (hash.is_string()) was.emplace_back(name, hash.get<std::string>());
+            const std::string c = input_changes(was, want.inputs);
+            changes += (changes.empty() ? "" : ", ") + (c.empty() ? "the inputs changed" : c);
+            continue;
+        }
         std::string from = have.contains(key) ? have[key].dump() : "none";
         std::string to = value.dump();
         if (key == "job_hash") from = "", to = "";
@@ -171,7 +203,42 @@ std::string settings_change(const std::string& exr_path, const FrameSettings& wa
                                                              : key + " " + from + " -> " + to;
         changes += (changes.empty() ? "" : ", ") + c;
     }
-    return changes;
+    if (!changes.empty()) return changes;
+    // The EXR and PNG must be the ones the sidecar was written with (a set is replaced under
+    // the folder's lock, but a file copied in or edited by hand is not a finished frame).
+    auto hash_of = [&](const char* key) {
+        return have.contains(key) && have[key].is_string() ? have[key].get<std::string>() : "";
+    };
+    if (hash_of("exr_hash") != file_content_hash(exr_path) ||
+        hash_of("png_hash") != file_content_hash(preview_path_for(exr_path)))
+        return "its EXR or PNG is not the one its settings were recorded with";
+    return "";
+}
+
+std::string sequence_lock_path(const std::string& dir) {
+    return (fs::path(dir) / ".frames.lock").string();
+}
+
+void write_frame(const std::string& exr_path, const Image& film, const FrameSettings& settings) {
+    // The set is written under temporary names, hashed, then renamed into place and its sidecar
+    // written under the folder's lock: two runs finishing one frame at once leave one run's set.
+    const std::string tmp_exr = temporary_path_for(exr_path), tmp_png = preview_path_for(tmp_exr);
+    try {
+        write_render(tmp_exr, film);
+        nlohmann::json sidecar = settings_json(settings);
+        sidecar["exr_hash"] = file_content_hash(tmp_exr);
+        sidecar["png_hash"] = file_content_hash(tmp_png);
+        const std::string text = sidecar.dump(2) + "\n";
+        FileLock lock(sequence_lock_path(fs::path(exr_path).parent_path().string()));
+        fs::rename(tmp_png, preview_path_for(exr_path));
+        fs::rename(tmp_exr, exr_path);
+        write_text_file(settings_path_for(exr_path), text);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp_exr, ec);
+        fs::remove(tmp_png, ec);
+        throw;
+    }
 }
 
 std::string find_ffmpeg() {
@@ -280,17 +347,20 @@ struct FramePlan {
 
 // "" when frame n is finished with this run's settings; else why it must be rendered.
 std::string why_render(const Job& job, const std::vector<SequenceFrame>& frames,
-                       const SequenceOptions& o, int n) {
+                       const InputHashes& inputs, const SequenceOptions& o, int n) {
+    std::optional<FileLock> lock;  // another run's set is not read half replaced
+    if (fs::is_directory(o.dir)) lock.emplace(sequence_lock_path(o.dir));
     if (!frame_finished(sequence_path(o, n, ".exr"), job.render.width, job.render.height))
         return "not finished";
-    return settings_change(sequence_path(o, n, ".exr"), frame_settings(job, frames[size_t(n - 1)]));
+    return settings_change(sequence_path(o, n, ".exr"),
+                           frame_settings(job, frames[size_t(n - 1)], inputs));
 }
 
 FramePlan plan_frames(const Job& job, const std::vector<SequenceFrame>& frames,
-                      const SequenceOptions& o) {
+                      const InputHashes& inputs, const SequenceOptions& o) {
     FramePlan plan;
     for (int n = o.range.first; n <= o.range.last; ++n) {
-        std::string why = why_render(job, frames, o, n);
+        std::string why = why_render(job, frames, inputs, o, n);
         if (why.empty()) {
             plan.skipped.push_back(n);
         } else {
@@ -402,7 +472,8 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
     for (size_t i = 0; i < frames.size(); ++i)
         if (frames[i].number != int(i + 1))
             throw std::invalid_argument("render_sequence: frames must be numbered 1..N");
-    const FramePlan plan = plan_frames(job, frames, o);
+    const InputHashes inputs = hash_job_inputs(job);
+    const FramePlan plan = plan_frames(job, frames, inputs, o);
     report.skipped = plan.skipped;
     if (o.dry_run) {
         report.rendered = plan.todo;
@@ -425,8 +496,6 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
             report.stale.push_back(n);
             log << frame_stem(n) << ": rendering again: " << plan.reasons[k] << "\n";
         }
-        std::error_code ec;
-        fs::remove(settings_path_for(exr), ec);  // no settings until the new frame is whole
         auto start = std::chrono::steady_clock::now();
         const Job jf = frame_job(job, f);
         Scene& scene = frame_scene.for_frame(jf, f, report);
@@ -436,9 +505,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
         ro.label = std::string(counter) + " " + frame_stem(n);
         if (!tty) ro.quiet = true;
         RenderResult r = render_image(scene, jf.render, ro);
-        write_render(exr, r.film);
-        write_text_file(settings_path_for(exr),
-                        settings_json(frame_settings(job, f)).dump(2) + "\n");
+        write_frame(exr, r.film, frame_settings(job, f, inputs));
         report.rendered.push_back(n);
         auto now = std::chrono::steady_clock::now();
         double s = std::chrono::duration<double>(now - start).count();
@@ -455,7 +522,7 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
 
     std::vector<int> done;
     for (const SequenceFrame& f : frames)
-        if (o.range.contains(f.number) || why_render(job, frames, o, f.number).empty())
+        if (o.range.contains(f.number) || why_render(job, frames, inputs, o, f.number).empty())
             done.push_back(f.number);
     report.finished = int(done.size());
     write_sheet(frames, done, o, report);

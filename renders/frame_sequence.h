@@ -1,12 +1,16 @@
 // An image sequence rendered frame by frame, shared by `blanch trace` and `blanch turntable`:
-// frames named by number (frame_0001.exr + .png in one folder), each written
-// atomically (write_render), with the settings it was rendered with beside it
-// (frame_0001.json: resolution, spp, seed, max depth, skin mode, a hash of the job text, the
-// frame's forces and caption). A frame is finished when its EXR reads back at the expected
-// size, its PNG exists and its recorded settings equal the run's; a frame rendered with other
-// settings is rendered again, and the log says which setting changed. A run skips finished
-// frames: a killed run resumes where it stopped, and a render farm can split the sequence
-// into disjoint --frames ranges. Progress: "frame k/N" of the frames this run renders, with
+// frames named by number (frame_0001.exr + .png in one folder) with the settings each was
+// rendered with beside it (frame_0001.json: resolution, spp, seed, max depth, skin mode, a
+// hash of the job text, the content hash of every input file the render reads
+// (scenes/job_inputs.h), the frame's record: forces, contact state, pose, held object, camera;
+// and the content hashes of the frame's EXR and PNG). A frame is finished when its EXR reads
+// back at the expected size, its EXR and PNG hash to its sidecar's and its recorded settings
+// equal the run's; a frame rendered with other settings or inputs is rendered again, and the
+// log says what changed ("../models/default/eigen.exr changed"). A run skips finished frames:
+// a killed run resumes where it stopped, and a render farm can split the sequence into
+// --frames ranges. Runs sharing a folder (overlapping ranges) serialise the replacing of a
+// frame's three files on the folder's lock file (.frames.lock), so each frame's EXR, PNG and
+// sidecar come from one run. Progress: "frame k/N" of the frames this run renders, with
 // elapsed time and the sequence's ETA, one line per frame. The scene is
 // re-skinned and re-refined only when a frame's pose (or held object) differs from the previous
 // frame's; a change of force alone swaps the materials, a change of camera only the camera. After
@@ -24,6 +28,7 @@
 #include "renders/render_image.h"
 #include "scenes/held_object.h"
 #include "scenes/job.h"
+#include "scenes/job_inputs.h"
 
 namespace blanch {
 
@@ -69,17 +74,27 @@ struct FrameSettings {
     uint32_t seed = 0;
     std::string mode;      // the --mode override, "" for the job's own
     std::string job_hash;  // of the job file's text, hex
-    std::string frame;     // the frame's forces and caption
+    std::string frame;     // the frame's record: forces, contact state, pose, object, camera
+    InputHashes inputs;    // the content of every file the render reads (scenes/job_inputs.h)
     bool operator==(const FrameSettings& o) const;
 };
 
-/// The settings of frame `f` of `job` as the run would render it.
-FrameSettings frame_settings(const Job& job, const SequenceFrame& f);
+/// The settings of frame `f` of `job` as the run would render it, reading inputs `inputs`
+/// (hash_job_inputs(job), hashed once per run).
+FrameSettings frame_settings(const Job& job, const SequenceFrame& f, const InputHashes& inputs);
 /// The sidecar path of a frame's EXR ("dir/frame_0001.exr" -> "dir/frame_0001.json").
 std::string settings_path_for(const std::string& exr_path);
 /// "" if the settings recorded beside `exr_path` equal `want`; else why not, for the log
-/// ("spp 16 -> 4", "no recorded settings").
+/// ("spp 16 -> 4", "../models/default/eigen.exr changed", "no recorded settings").
 std::string settings_change(const std::string& exr_path, const FrameSettings& want);
+
+/// The lock file of a sequence folder ("dir/.frames.lock", core/file_lock.h).
+std::string sequence_lock_path(const std::string& dir);
+
+/// Writes a finished frame: EXR + PNG preview + sidecar (`settings` and the content hashes of
+/// the EXR and PNG), each under a temporary name first, renamed into place under the
+/// folder's lock. A frame is finished only while its EXR and PNG hash to its sidecar's.
+void write_frame(const std::string& exr_path, const Image& film, const FrameSettings& settings);
 
 struct SequenceOptions {
     std::string dir;

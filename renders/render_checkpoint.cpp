@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "renders/render_image.h"
+#include "scenes/job_inputs.h"
 
 namespace blanch {
 
@@ -29,6 +30,8 @@ constexpr size_t kPixelBytes = kFloatsPerPixel * 4 + 4;
 // magic, format, key length | width, height, round, brightness, rays, invalid
 constexpr size_t kPreambleBytes = 8 + 4 + 4;
 constexpr size_t kSizesBytes = 4 * 4 + 8 * 2;
+// The key fields that hold an input file's content hash: "input NAME".
+const std::string kInputPrefix = "input ";
 
 /// 64-bit hash of bytes, eight at a time (core/hash.h's mix).
 uint64_t hash_bytes(const char* data, size_t n, uint64_t h = 0x9e3779b97f4a7c15ULL) {
@@ -134,12 +137,22 @@ CheckpointKey parse_key(const std::string& text) {
 std::string key_differences(const CheckpointKey& stored, const CheckpointKey& expected) {
     std::string out;
     auto add = [&](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
+    // Input files by name ("../models/default/eigen.exr changed"), the settings field by field.
+    auto inputs = [](const CheckpointKey& k) {
+        InputHashes h;
+        for (const auto& [n, v] : k)
+            if (n.rfind(kInputPrefix, 0) == 0) h.emplace_back(n.substr(kInputPrefix.size()), v);
+        return h;
+    };
+    const std::string changed = input_changes(inputs(stored), inputs(expected));
+    if (!changed.empty()) add(changed);
     auto find = [](const CheckpointKey& k, const std::string& name) -> const std::string* {
         for (const auto& [n, v] : k)
             if (n == name) return &v;
         return nullptr;
     };
     for (const auto& [name, value] : expected) {
+        if (name.rfind(kInputPrefix, 0) == 0) continue;
         const std::string* s = find(stored, name);
         if (!s)
             add(name + ": none in the checkpoint, " + value + " now");
@@ -147,7 +160,8 @@ std::string key_differences(const CheckpointKey& stored, const CheckpointKey& ex
             add(name + ": " + *s + " in the checkpoint, " + value + " now");
     }
     for (const auto& [name, value] : stored)
-        if (!find(expected, name)) add(name + ": " + value + " in the checkpoint, none now");
+        if (name.rfind(kInputPrefix, 0) != 0 && !find(expected, name))
+            add(name + ": " + value + " in the checkpoint, none now");
     return out;
 }
 
@@ -158,16 +172,10 @@ CheckpointKey checkpoint_key(const Job& job, LightStrategy strategy) {
     CheckpointKey key;
     const std::string doc = job.doc ? job.doc->dump() : std::string();
     key.emplace_back("job", hex(hash_bytes(doc.data(), doc.size())));
-    // The scene file's bytes (the glTF the job names; the document holds only its path).
-    std::string scene = "none";
-    if (!job.scene_path.empty()) {
-        std::ifstream f(job.scene_path, std::ios::binary);
-        std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-        scene = f.bad() || !std::filesystem::exists(job.scene_path)
-                    ? "unreadable"
-                    : hex(hash_bytes(bytes.data(), bytes.size()));
-    }
-    key.emplace_back("scene", scene);
+    // The content of every file the render reads (the glTF and its buffers, model folders,
+    // textures, environment maps), one field each, so a changed input is named.
+    for (const auto& [name, hash] : hash_job_inputs(job))
+        key.emplace_back(kInputPrefix + name, hash);
     key.emplace_back("resolution", std::to_string(rs.width) + "x" + std::to_string(rs.height));
     key.emplace_back("spp", std::to_string(rs.spp));
     key.emplace_back("seed", std::to_string(rs.seed));
