@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_guard.h"
 #include "core/path_checks.h"
 #include "domain/contact_state.h"
 #include "fitting/pressure.h"
@@ -157,7 +158,7 @@ static std::vector<Example> read_pressure_folder(const std::string& dir, const s
     return out;
 }
 
-ExampleSet read_example_set(const std::string& dir, ForceSource source) {
+static ExampleSet read_example_set_folder(const std::string& dir, ForceSource source) {
     if (!fs::is_directory(dir)) throw InputError(dir, "not a folder (expected an example set)");
     ExampleSet set;
     set.dir = dir;
@@ -213,6 +214,10 @@ void sort_and_check_examples(ExampleSet& set) {
                          "no zero-force example: the lowest force is " + format_force(ref.force_n) +
                              " (" + ref.image_name + "), the reference image must be at most " +
                              format_force(kMaxReferenceForceN));
+}
+
+ExampleSet read_example_set(const std::string& dir, ForceSource source) {
+    return reading_input(dir, [&] { return read_example_set_folder(dir, source); });
 }
 
 }  // namespace blanch::fitting

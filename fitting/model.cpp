@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_guard.h"
 #include "core/json_text.h"
 #include "core/path_checks.h"
 #include "fitting/photo.h"
@@ -556,7 +557,7 @@ void save_model(const FingertipModel& m, const std::string& dir) {
                 fs::remove(fs::path(dir) / name, ec);
 }
 
-FingertipModel load_model(const std::string& dir) {
+static FingertipModel load_model_folder(const std::string& dir) {
     const std::string path = (fs::path(dir) / "model.json").string();
     if (!path_exists(path)) throw InputError(path, "no such file (is " + dir + " a model folder?)");
     FingertipModel m;
@@ -592,6 +593,10 @@ FingertipModel load_model(const std::string& dir) {
     m.mask = read_model_image(R, files, dir, "mask", 1, w, h);
     m.base = read_model_image(R, files, dir, "base", 3, w, h);
     return m;
+}
+
+FingertipModel load_model(const std::string& dir) {
+    return reading_input(dir, [&] { return load_model_folder(dir); });
 }
 
 }  // namespace blanch::fitting

@@ -15,6 +15,7 @@
 
 #include "core/color.h"
 #include "core/error.h"
+#include "core/input_guard.h"
 
 namespace blanch {
 
@@ -698,7 +699,7 @@ int GltfAsset::find_node(const std::string& name) const {
     return -1;
 }
 
-GltfAsset load_gltf(const std::string& path) {
+static GltfAsset load_gltf_file(const std::string& path) {
     tinygltf::Model model = parse(path);
     Loader L{path, model};
     GltfAsset asset;
@@ -716,6 +717,10 @@ GltfAsset load_gltf(const std::string& path) {
     }
     if (asset.primitives.empty()) L.fail("no mesh: the scene has no triangle primitives");
     return asset;
+}
+
+GltfAsset load_gltf(const std::string& path) {
+    return reading_input(path, [&] { return load_gltf_file(path); });
 }
 
 }  // namespace blanch

@@ -12,6 +12,7 @@
 #include "core/csv.h"
 #include "core/enum_names.h"
 #include "core/error.h"
+#include "core/input_guard.h"
 #include "core/json_text.h"
 #include "scenes/contact_json.h"
 
@@ -376,8 +377,13 @@ ForceTrace parse_trace(const std::string& text, const std::string& path,
     return trace;
 }
 
-ForceTrace read_trace(const std::string& path, const std::vector<std::string>& known_joints) {
+static ForceTrace read_trace_file(const std::string& path,
+                                  const std::vector<std::string>& known_joints) {
     return parse_trace(read_text_file(path), path, known_joints);
+}
+
+ForceTrace read_trace(const std::string& path, const std::vector<std::string>& known_joints) {
+    return reading_input(path, [&] { return read_trace_file(path, known_joints); });
 }
 
 }  // namespace blanch

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "core/input_guard.h"
 #include "scenes/contact_json.h"
 #include "scenes/light_registry.h"
 
@@ -124,10 +125,14 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
     return job;
 }
 
-Job load_job(const std::string& path) {
+static Job load_job_file(const std::string& path) {
     std::string text = read_text_file(path);
     std::string base = std::filesystem::path(path).parent_path().string();
     return parse_job(text, path, base);
+}
+
+Job load_job(const std::string& path) {
+    return reading_input(path, [&] { return load_job_file(path); });
 }
 
 Job default_job(const std::string& data_dir) {

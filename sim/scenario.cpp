@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/enum_names.h"
 #include "core/error.h"
+#include "core/input_guard.h"
 #include "core/json_text.h"
 #include "scenes/fingers.h"
 
@@ -256,8 +257,12 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     return s;
 }
 
-Scenario load_scenario(const std::string& path) {
+static Scenario load_scenario_file(const std::string& path) {
     return parse_scenario(read_text_file(path), path);
+}
+
+Scenario load_scenario(const std::string& path) {
+    return reading_input(path, [&] { return load_scenario_file(path); });
 }
 
 }  // namespace blanch::sim

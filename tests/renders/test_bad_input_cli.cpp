@@ -67,3 +67,25 @@ TEST(BadCli, PathsTheOsRefusesAreNamedAndExitTwo) {
     EXPECT_NE(r.err.find("forces.csv:2"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("filesystem"), std::string::npos) << r.err;
 }
+
+// A glTF whose binary buffer says 0 bytes made tinygltf index an empty vector: `render` exited
+// 1 printing "vector::_M_range_check". A library's range or length error while a file is read
+// names the file and exits 2 (core/input_guard.h).
+TEST(BadCli, AGlbWithAnEmptyBufferExitsTwoNamingTheFile) {
+    const fs::path dir = blanch::testing::scratch_dir("bad_cli_gltf");
+    const std::string glb =
+        blanch::testing::source_dir() + "/tests/fuzz/regressions/gltf/glb_buffer_of_zero_bytes.glb";
+    const fs::path job = dir / "job.json";
+    {
+        std::FILE* f = std::fopen(job.c_str(), "w");
+        ASSERT_TRUE(f);
+        std::fprintf(f, "{\"scene\": \"%s\"}\n", glb.c_str());
+        std::fclose(f);
+    }
+    auto r = blanch::testing::run_blanch("render -q --res 4x4 " + job.string() + " -o " +
+                                         (dir / "out.exr").string());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("glb_buffer_of_zero_bytes.glb: malformed file"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("_M_range_check"), std::string::npos) << r.err;
+}
