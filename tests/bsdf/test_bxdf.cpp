@@ -3,6 +3,7 @@
 // exact white-Lambert and the coat's energy behaviour.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "support/fresnel_quadrature.h"
@@ -122,7 +123,7 @@ TEST(Bxdf, ReflectionOnly) {
     }
 }
 
-TEST(Bxdf, PdfIntegratesToAtMostOne) {
+TEST(Bxdf, PdfIntegratesToTheShareOfSamplesTheSamplerReturns) {
     for (const BxdfCase& c : bxdf_cases()) {
         for (Vec3 wo : incident_directions()) {
             auto cells = integrate_cells([&](Vec3 wi) { return pdf(c.bxdf, wo, wi); }, 40, 80);
@@ -131,8 +132,19 @@ TEST(Bxdf, PdfIntegratesToAtMostOne) {
             EXPECT_LE(total, 1.002) << c.name << " cos θo " << wo.z;
             if (std::holds_alternative<LambertBxDF>(c.bxdf))
                 EXPECT_NEAR(total, 1.0, 1e-4) << c.name;
-            else
-                EXPECT_GT(total, 0.5) << c.name;  // only coat samples below the horizon are lost
+            // What the pdf misses is exactly what the sampler loses (a coat sample reflected
+            // below the horizon): ∫pdf = P(sample returns a direction), within 4 binomial
+            // standard errors plus the cells' quadrature tolerance.
+            constexpr int kN = 200000;
+            Pcg32 rng(17);
+            int accepted = 0;
+            for (int i = 0; i < kN; ++i) {
+                float u1 = rng.next_float();
+                accepted += bool(sample(c.bxdf, wo, u1, Vec2(rng.next_float(), rng.next_float())));
+            }
+            const double p = double(accepted) / kN;
+            EXPECT_NEAR(total, p, 4 * std::sqrt(p * (1 - p) / kN) + 2e-3)
+                << c.name << " cos θo " << wo.z;
         }
     }
 }

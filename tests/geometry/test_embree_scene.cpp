@@ -149,7 +149,8 @@ TriangleMesh cylinder(float r, float length, int around, int along) {
 }  // namespace
 
 // On a wide flat slab every face of the top and bottom reads the thickness itself: the
-// normalisation Σℓ / Σ(1/μ) is exact on a slab whatever directions were drawn.
+// estimate, the mean of ℓμ over the stratified μ (half of E_cos[ℓ] = ∫ ℓ 2μ dμ), is exact on a
+// slab, where ℓ = d/μ makes every term d.
 TEST(EmbreeScene, SlabThicknessOfAFlatSlabIsItsThickness) {
     const float d = 0.02f;
     EmbreeScene s(box({-0.5f, -0.5f, 0}, {0.5f, 0.5f, d}));

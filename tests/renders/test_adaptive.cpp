@@ -217,9 +217,11 @@ TEST_P(AdaptiveMetric, UnbiasedAgainstTheFixedSppRenderPerPixel) {
 // (channel means), when spp does not cap it, against a reference of 4096 spp, for two
 // thresholds well below the error of min_spp samples everywhere, three seeds each. Only at
 // most: the two halves' difference measures the error of half the samples, and the sampler's
-// stratification makes the whole mean better than that (here about 3x below T). And the
-// allocation's constant: at half the threshold the pixels take 4x the samples (n_i ∝ T^-2),
-// and the error falls.
+// stratification makes the whole mean better than that (here about 3x below T). The claim
+// that matters, Neyman's: for the samples it takes, the allocation n_i ∝ σ_i has a lower
+// error than uniform sampling at the same mean spp (rounded up, so uniform gets more). And
+// the allocation's constant: at half the threshold the pixels take 4x the samples
+// (n_i ∝ T^-2), and the error falls.
 TEST(Adaptive, ImageMetricStaysWithinTheRmsErrorItIsAskedFor) {
     Scene s = sphere_scene();
     Image ref = render(s, settings(4096, 77)).film;
@@ -247,6 +249,22 @@ TEST(Adaptive, ImageMetricStaysWithinTheRmsErrorItIsAskedFor) {
         }
         rel[i] = std::sqrt(mse) / mu;
         EXPECT_LT(rel[i], t) << "T " << t << " mean spp " << spp[i];
+        if (i == 0) {
+            const int uniform_spp = int(std::ceil(spp[i]));
+            double uniform_mse = 0;
+            for (int k = 0; k < kSeeds; ++k) {
+                Image u = render(s, settings(uniform_spp, uint32_t(10 + k))).film;
+                for (size_t p = 0; p < n; ++p)
+                    for (int c = 0; c < 3; ++c) {
+                        double d = double(u.pixels[p * u.channels + size_t(c)]) -
+                                   ref.pixels[p * ref.channels + size_t(c)];
+                        uniform_mse += d * d / (3.0 * double(n) * kSeeds);
+                    }
+            }
+            std::printf("  T %.3f: adaptive %.1f spp RMS %.5f; uniform %d spp RMS %.5f\n", t,
+                        spp[i], std::sqrt(mse), uniform_spp, std::sqrt(uniform_mse));
+            EXPECT_LT(mse, uniform_mse) << "adaptive " << spp[i] << " spp, uniform " << uniform_spp;
+        }
     }
     EXPECT_GT(spp[1] / spp[0], 3.0) << spp[0] << " -> " << spp[1];
     EXPECT_LT(spp[1] / spp[0], 5.0) << spp[0] << " -> " << spp[1];

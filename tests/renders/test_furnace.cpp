@@ -155,8 +155,7 @@ Scene with_coat(Scene s, Rgb base, float roughness, float ior) {
 // wall returns the light that left within d bounces, 1 − (1 − f)^d in closed form: d = 1, 2
 // give 0.12 and 0.22, proving the paths need many bounces to get there.
 // Catches (docs/testing.md): roulette survivors not divided by 1 − q, throughput lost or
-// gained at deep vertices, NEE and BSDF hits of the environment double counted after the
-// first bounce (the convex sphere cannot see any of these).
+// gained at deep vertices (the convex sphere cannot see either).
 TEST(Furnace, OpenSphereFurnaceNeedsManyBounces) {
     auto [mesh, f] = open_sphere(40);
     ASSERT_GT(f, 0.10);

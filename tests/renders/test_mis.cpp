@@ -84,7 +84,16 @@ struct PixelStats {
     std::vector<double> mean, var_of_mean;  // per pixel per channel
 };
 
-PixelStats render_stats(LightStrategy strategy, int seeds, int spp, uint32_t seed0) {
+/// Which lights next-event estimation samples: every light (pmf 1) while there are at most
+/// `every_light_max`, else one picked by power (the pick pmf enters the MIS weight); `six`
+/// adds three small rect lights (six lights in all).
+struct LightSetup {
+    int every_light_max = IntegratorSettings{}.nee_every_light_max;
+    bool six = false;
+};
+
+PixelStats render_stats(LightStrategy strategy, int seeds, int spp, uint32_t seed0,
+                        LightSetup setup = {}) {
     CameraParams cam;
     cam.from = Vec3(0.3f, 1.1f, 3.2f);
     cam.at = Vec3(0, 0.45f, -0.6f);
@@ -96,6 +105,15 @@ PixelStats render_stats(LightStrategy strategy, int seeds, int spp, uint32_t see
         std::make_shared<RectLight>(Vec3(0.2f, 1.9f, 0.2f), Vec3(0, -1, 0), Vec2(1.2f, 1.0f),
                                     Rgb(3, 4, 6)),
         std::make_shared<EnvironmentLight>(sky_map(), Rgb(1.0f))};
+    if (setup.six) {
+        // Small and bright, of unequal power, so the pick pmfs differ from light to light.
+        lights.push_back(std::make_shared<RectLight>(Vec3(-1.0f, 1.2f, 0.6f), Vec3(0.3f, -1, 0),
+                                                     Vec2(0.2f, 0.2f), Rgb(40, 30, 20)));
+        lights.push_back(std::make_shared<RectLight>(Vec3(1.1f, 0.9f, -0.5f), Vec3(-1, -0.5f, 0),
+                                                     Vec2(0.3f, 0.15f), Rgb(10, 20, 30)));
+        lights.push_back(std::make_shared<RectLight>(Vec3(0.0f, 1.6f, -0.8f), Vec3(0, -1, 0.4f),
+                                                     Vec2(0.4f, 0.4f), Rgb(4, 4, 4)));
+    }
     constexpr int kRes = 20;
     PixelStats st;
     size_t n = size_t(kRes) * kRes * 3;
@@ -112,6 +130,7 @@ PixelStats render_stats(LightStrategy strategy, int seeds, int spp, uint32_t see
         rs.spp = spp;
         rs.max_depth = 5;
         rs.seed = seed0 + uint32_t(k);
+        rs.integrator.nee_every_light_max = setup.every_light_max;
         RenderOptions o;
         o.quiet = true;
         o.strategy = strategy;
@@ -150,22 +169,41 @@ std::pair<double, double> z_stats(const PixelStats& a, const PixelStats& b) {
 
 }  // namespace
 
-TEST(Mis, StrategiesAgreePerPixelWithOccludingLightsAndAnEnvironmentMap) {
+namespace {
+
+void expect_strategies_agree(LightSetup setup, const std::string& what) {
     // 16 independent seeds per strategy give each pixel's standard error; seeds differ between
     // strategies so no two estimates share samples.
-    PixelStats mis = render_stats(LightStrategy::Mis, 16, 16, 100);
-    PixelStats nee = render_stats(LightStrategy::NeeOnly, 16, 16, 200);
-    PixelStats bsdf = render_stats(LightStrategy::BsdfOnly, 16, 32, 300);
+    PixelStats mis = render_stats(LightStrategy::Mis, 16, 16, 100, setup);
+    PixelStats nee = render_stats(LightStrategy::NeeOnly, 16, 16, 200, setup);
+    PixelStats bsdf = render_stats(LightStrategy::BsdfOnly, 16, 32, 300, setup);
     // With 15 degrees of freedom per variance, z follows a t-like law: E[z²] ≈ 1.15, and
     // |z| > 4 happens for well under 1 % of pixels. A bias of a few standard errors in a
     // region of the image pushes mean z² far above 2.
     for (auto [name, other] :
          {std::pair<const char*, const PixelStats*>{"NEE only", &nee}, {"BSDF only", &bsdf}}) {
         auto [z2, out] = z_stats(mis, *other);
-        EXPECT_LT(z2, 1.6) << name << " vs MIS";
-        EXPECT_LT(out, 0.01) << name << " vs MIS";
+        EXPECT_LT(z2, 1.6) << name << " vs MIS, " << what;
+        EXPECT_LT(out, 0.01) << name << " vs MIS, " << what;
     }
     auto [z2, out] = z_stats(nee, bsdf);
-    EXPECT_LT(z2, 1.6) << "NEE only vs BSDF only";
-    EXPECT_LT(out, 0.01) << "NEE only vs BSDF only";
+    EXPECT_LT(z2, 1.6) << "NEE only vs BSDF only, " << what;
+    EXPECT_LT(out, 0.01) << "NEE only vs BSDF only, " << what;
+}
+
+}  // namespace
+
+TEST(Mis, StrategiesAgreePerPixelWithOccludingLightsAndAnEnvironmentMap) {
+    expect_strategies_agree({}, "every light sampled");
+}
+
+// One light picked by power per NEE sample (nee_every_light_max = 0): the pick pmf divides
+// the NEE estimate and enters the MIS weight of BSDF hits on lights.
+TEST(Mis, StrategiesAgreePerPixelWhenNeePicksOneLight) {
+    expect_strategies_agree({0, false}, "one light picked of three");
+}
+
+// Six lights, more than nee_every_light_max (4) by default: the pick branch without setting it.
+TEST(Mis, StrategiesAgreePerPixelWithSixLights) {
+    expect_strategies_agree({IntegratorSettings{}.nee_every_light_max, true}, "six lights");
 }

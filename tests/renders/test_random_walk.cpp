@@ -222,8 +222,9 @@ TEST(RandomWalk, ZeroAbsorptionConservesEnergy) {
 }
 
 // Diffuse light (cosine-weighted inward directions at a point; by translation invariance the
-// same as uniform light over the face) on the semi-infinite slab, with the renderer's default
-// cap of 256 bounces: the reflected fraction is the target albedo A within 3 % per channel.
+// same as uniform light over the face) on the semi-infinite slab, with walks capped at 256
+// bounces (run_walks' default here; the renderer's is 1024, WalkSettings): the reflected
+// fraction is the target albedo A within 3 % per channel.
 // The cap is what keeps A = 0.9 about 1.7 % low (see ThickSlabMatchesExactHalfSpace).
 TEST(RandomWalk, ThickSlabReflectsTargetAlbedo) {
     std::printf("  A     measured R,G,B (d'Eon, 256 bounces)  exact  capped walks\n");

@@ -61,16 +61,34 @@ TEST(CoefficientFilter, StepDownIsTheRefillExponentialAtAnyRate) {
     }
 }
 
-TEST(CoefficientFilter, RefillIsSlowerThanBlanchingAndTheTimesAreTheDocumentedOnes) {
-    EXPECT_NEAR(kTauBlanchS, -0.01 / std::log(0.95), 1e-3);  // the paper's blend
-    EXPECT_NEAR(3 * kTauRefillS, 2.0, 1e-12);                // capillary refill in 2 s = 3τ
-    EXPECT_GT(kTauRefillS, kTauBlanchS);
+// The default filter's behaviour against the two physical facts it encodes, measured on its
+// output: at 100 Hz one record of a step from rest moves 5 % of the way (the paper's blend
+// y_t = 0.95 y_(t-1) + 0.05 x_t), and a released finger is back within e^-3 (5 %) of rest
+// after the capillary refill time, 2 s, to the record; blanching is faster than refill.
+TEST(CoefficientFilter, DefaultFilterBlendsFivePercentPerRecordAndRefillsInTwoSeconds) {
+    std::vector<double> t;
+    auto up = filter_coefficients(step(100.0, 1.0, {}, kPressed, &t), t);
+    for (int k = 0; k < kComponents; ++k)
+        EXPECT_NEAR(up[1][2][k] / kPressed[k], 0.05, 2e-4) << "component " << k;
+    auto first_within = [&](const std::vector<FingerModelCoefficients>& y, double target_share,
+                            const std::array<double, kComponents>& to) {
+        for (size_t i = 0; i < t.size(); ++i)
+            if (std::abs(y[i][2][0] - to[0]) <= target_share * std::abs(kPressed[0])) return t[i];
+        return -1.0;
+    };
+    const double blanched_s = first_within(up, std::exp(-3.0), kPressed);
+    t.clear();
+    auto down = filter_coefficients(step(100.0, 3.0, kPressed, {}, &t), t);
+    const double refilled_s = first_within(down, std::exp(-3.0), {});
+    EXPECT_NEAR(refilled_s, 2.0, 0.015);  // within one 10 ms record
+    EXPECT_GT(blanched_s, 0.0);
+    EXPECT_LT(blanched_s, 0.5 * refilled_s) << blanched_s << " s against " << refilled_s << " s";
     // Custom settings are used as given.
     CoefficientFilterSettings s{0.1, 1.0};
-    auto up = coefficient_filter_step({}, kPressed, 0.1, s);
-    EXPECT_NEAR(up[0], kPressed[0] * (1 - std::exp(-1.0)), 1e-12);
-    auto down = coefficient_filter_step(kPressed, {}, 0.1, s);
-    EXPECT_NEAR(down[0], kPressed[0] * std::exp(-0.1), 1e-12);
+    auto faster = coefficient_filter_step({}, kPressed, 0.1, s);
+    EXPECT_NEAR(faster[0], kPressed[0] * (1 - std::exp(-1.0)), 1e-12);
+    auto slower = coefficient_filter_step(kPressed, {}, 0.1, s);
+    EXPECT_NEAR(slower[0], kPressed[0] * std::exp(-0.1), 1e-12);
 }
 
 namespace {

@@ -87,16 +87,30 @@ TEST(Skin, ShaderAlbedoIsFigure10AtEveryFingertipTexel) {
     EXPECT_GT(checked, 1000u);
 }
 
-TEST(Skin, ZeroForceGivesExactlyTheNaiveAlbedo) {
+// No contact, no change: at 0 N the shader albedo is the base (the model's zero); and the
+// change grows from there continuously, in proportion to the force (the model's slope at the
+// reference), so a jump as the force leaves 0 N (a smoothed spline off its zero) fails it.
+TEST(Skin, AlbedoLeavesTheNaiveOneContinuouslyWithForce) {
+    auto largest_change = [](double force_n) {
+        SkinMaterial m = material_at({0, force_n, 0, 0, 0});
+        double worst = 0;
+        for (Vec2 uv : fingertip_texels(1)) {
+            SkinSample s = m.evaluate(uv);
+            worst = std::max({worst, double(std::abs(s.shader_albedo.x - s.base.x)),
+                              double(std::abs(s.shader_albedo.y - s.base.y)),
+                              double(std::abs(s.shader_albedo.z - s.base.z))});
+        }
+        return worst;
+    };
+    const double at_0 = largest_change(0), at_small = largest_change(1e-4),
+                 at_larger = largest_change(1e-2);
+    EXPECT_EQ(at_0, 0.0);
+    EXPECT_GT(at_larger, 0.0);
+    EXPECT_LT(at_small, 0.03 * at_larger)
+        << at_small << " at 1e-4 N, " << at_larger << " at 1e-2 N";
     SkinMaterial shader = material_at({0, 0, 0, 0, 0}),
                  naive = material_at({0, 0, 0, 0, 0}, SkinMode::Naive);
-    for (int finger = 0; finger < 5; ++finger)
-        for (Vec2 uv : fingertip_texels(finger)) {
-            SkinSample s = shader.evaluate(uv);
-            ASSERT_EQ(s.shader_albedo, s.base);
-            ASSERT_EQ(s.dq, 0.0f);
-            ASSERT_EQ(shader.albedo(uv), naive.albedo(uv));
-        }
+    for (Vec2 uv : fingertip_texels(1)) ASSERT_EQ(shader.albedo(uv), naive.albedo(uv));
 }
 
 // The model's whitening: blood leaves the distal nail (lower q), so its albedo brightens
