@@ -18,31 +18,9 @@
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-JOB="$ROOT/bench/default_job.json"
-SPP=64
-RES=512x512
-THREADS=2
-RUNS=2
-BLANCH=""
-OUT="$ROOT/renders/out/cycles_compare"
-NOISE_FLOOR=1
-
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --job) JOB="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift 2 ;;
-    --spp) SPP="$2"; shift 2 ;;
-    --res) RES="$2"; shift 2 ;;
-    --threads) THREADS="$2"; shift 2 ;;
-    --runs) RUNS="$2"; shift 2 ;;
-    --blanch) BLANCH="$2"; shift 2 ;;
-    --out) OUT="$2"; shift 2 ;;
-    --no-noise-floor) NOISE_FLOOR=0; shift ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "compare_cycles.sh: unknown argument $1" >&2; exit 2 ;;
-  esac
-done
-
 source "$ROOT/bench/lib.sh"
+compare_defaults "$ROOT/bench/default_job.json" "$ROOT/renders/out/cycles_compare"
+parse_compare_args compare_cycles.sh 2,17 --no-noise-floor NOISE_FLOOR "$@"
 require_blender compare_cycles.sh
 find_blanch compare_cycles.sh build-cycles
 

@@ -1,4 +1,34 @@
-# Shared by the bench/compare_*.sh scripts (source it): the checks both need before timing.
+# Shared by the bench/compare_*.sh scripts (source it): the options and checks both need before
+# timing.
+
+# compare_defaults JOB OUT: the settings both comparisons start from (64 spp at 512x512 on 2
+# threads, 2 runs each, build/blanch).
+compare_defaults() {
+  JOB="$1" SPP=64 RES=512x512 THREADS=2 RUNS=2 BLANCH="" OUT="$2"
+}
+
+# parse_compare_args NAME HELP_LINES FLAG VAR ARGS...: reads the shared options into JOB SPP RES
+# THREADS RUNS BLANCH OUT, and sets VAR to 1, or to 0 when the script's own switch FLAG is given;
+# -h prints the calling script's header lines HELP_LINES (a sed range).
+parse_compare_args() {
+  local name="$1" help_lines="$2" flag="$3" var="$4"
+  shift 4
+  printf -v "$var" 1
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --job) JOB="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift 2 ;;
+      --spp) SPP="$2"; shift 2 ;;
+      --res) RES="$2"; shift 2 ;;
+      --threads) THREADS="$2"; shift 2 ;;
+      --runs) RUNS="$2"; shift 2 ;;
+      --blanch) BLANCH="$2"; shift 2 ;;
+      --out) OUT="$2"; shift 2 ;;
+      -h|--help) sed -n "${help_lines}p" "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+      "$flag") printf -v "$var" 0; shift ;;
+      *) echo "$name: unknown argument $1" >&2; exit 2 ;;
+    esac
+  done
+}
 
 # require_blender NAME: exit 1 with the install hint if Blender is missing.
 require_blender() {
@@ -22,6 +52,6 @@ find_blanch() {
     fi
   fi
   local newer
-  newer="$(cd "$ROOT" && find core bsdf renders scenes cli fitting -name '*.cpp' -newer "$BLANCH" 2>/dev/null | head -3 | tr '\n' ' ')"
+  newer="$(cd "$ROOT" && find core geometry report domain bsdf renders scenes cli fitting -name '*.cpp' -newer "$BLANCH" 2>/dev/null | head -3 | tr '\n' ' ')"
   [ -z "$newer" ] || echo "$name: note: sources newer than $BLANCH: $newer" >&2
 }

@@ -460,12 +460,6 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
                                       Rgb sigma_t, Pcg32& rng, int max_bounces, WalkStats* stats) {
     WalkSettings settings;
     settings.max_bounces = max_bounces;
-    return random_walk(scene, entry, sigma_s, sigma_t, rng, settings, stats);
-}
-
-std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
-                                      Rgb sigma_t, Pcg32& rng, const WalkSettings& settings,
-                                      WalkStats* stats) {
     return random_walk(scene, entry, WalkMedium{sigma_s, sigma_t}, rng, settings, stats);
 }
 
@@ -477,12 +471,6 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
     auto r = random_walk(scene, entry, medium, rnd, settings, stats);
     rng = rnd.pcg();
     return r;
-}
-
-std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
-                                      Rgb sigma_t, WalkRandom& rng, const WalkSettings& settings,
-                                      WalkStats* stats) {
-    return random_walk(scene, entry, WalkMedium{sigma_s, sigma_t}, rng, settings, stats);
 }
 
 std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry,

@@ -140,18 +140,12 @@ std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry&
                                       const WalkMedium& medium, WalkRandom& rnd,
                                       const WalkSettings& settings, WalkStats* stats = nullptr,
                                       WalkBoundaryLight* light = nullptr);
-/// The same for an isotropic medium of sigma_s, sigma_t per metre per channel.
-std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
-                                      Rgb sigma_t, WalkRandom& rnd, const WalkSettings& settings,
-                                      WalkStats* stats = nullptr);
 /// The same drawing everything from rng (which it advances).
 std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry,
                                       const WalkMedium& medium, Pcg32& rng,
                                       const WalkSettings& settings, WalkStats* stats = nullptr);
-std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
-                                      Rgb sigma_t, Pcg32& rng, const WalkSettings& settings,
-                                      WalkStats* stats = nullptr);
-/// The same with default settings but for the bounce cap.
+/// The same for an isotropic medium of sigma_s, sigma_t per metre per channel, with default
+/// settings but for the bounce cap.
 std::optional<WalkResult> random_walk(const EmbreeScene& scene, const WalkEntry& entry, Rgb sigma_s,
                                       Rgb sigma_t, Pcg32& rng, int max_bounces = 1024,
                                       WalkStats* stats = nullptr);

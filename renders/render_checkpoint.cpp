@@ -58,43 +58,44 @@ std::string num(double v) {
     return s;
 }
 
-/// A pixel's float sums in the file's order.
+// A pixel's floats in the file: L, L_even, the features, finger, id, the even features.
+constexpr size_t kFeatureFloats = 12;
+
+float* put_features(float* v, const FeatureSums& f) {
+    const float fs[kFeatureFloats] = {f.albedo.x, f.albedo.y, f.albedo.z, f.shader.x,
+                                      f.shader.y, f.shader.z, f.normal.x, f.normal.y,
+                                      f.normal.z, f.depth,    f.alpha,    f.dq};
+    return std::copy(fs, fs + kFeatureFloats, v);
+}
+
+const float* get_features(const float* v, FeatureSums& f) {
+    f.albedo = {v[0], v[1], v[2]};
+    f.shader = {v[3], v[4], v[5]};
+    f.normal = {v[6], v[7], v[8]};
+    f.depth = v[9];
+    f.alpha = v[10];
+    f.dq = v[11];
+    return v + kFeatureFloats;
+}
+
 std::array<float, kFloatsPerPixel> pixel_floats(const PixelSums& p) {
-    return {p.L.x,           p.L.y,
-            p.L.z,           p.L_even.x,
-            p.L_even.y,      p.L_even.z,
-            p.albedo.x,      p.albedo.y,
-            p.albedo.z,      p.shader.x,
-            p.shader.y,      p.shader.z,
-            p.normal.x,      p.normal.y,
-            p.normal.z,      p.depth,
-            p.alpha,         p.dq,
-            p.finger,        p.id,
-            p.albedo_even.x, p.albedo_even.y,
-            p.albedo_even.z, p.shader_even.x,
-            p.shader_even.y, p.shader_even.z,
-            p.normal_even.x, p.normal_even.y,
-            p.normal_even.z, p.depth_even,
-            p.alpha_even,    p.dq_even};
+    std::array<float, kFloatsPerPixel> a;
+    float* v = a.data();
+    for (float x : {p.L.x, p.L.y, p.L.z, p.L_even.x, p.L_even.y, p.L_even.z}) *v++ = x;
+    v = put_features(v, p.features);
+    *v++ = p.finger;
+    *v++ = p.id;
+    put_features(v, p.features_even);
+    return a;
 }
 
 void set_pixel_floats(PixelSums& s, const float* v) {
     s.L = {v[0], v[1], v[2]};
     s.L_even = {v[3], v[4], v[5]};
-    s.albedo = {v[6], v[7], v[8]};
-    s.shader = {v[9], v[10], v[11]};
-    s.normal = {v[12], v[13], v[14]};
-    s.depth = v[15];
-    s.alpha = v[16];
-    s.dq = v[17];
-    s.finger = v[18];
-    s.id = v[19];
-    s.albedo_even = {v[20], v[21], v[22]};
-    s.shader_even = {v[23], v[24], v[25]};
-    s.normal_even = {v[26], v[27], v[28]};
-    s.depth_even = v[29];
-    s.alpha_even = v[30];
-    s.dq_even = v[31];
+    v = get_features(v + 6, s.features);
+    s.finger = v[0];
+    s.id = v[1];
+    get_features(v + 2, s.features_even);
 }
 
 template <typename T>
@@ -210,8 +211,9 @@ void check_render_state(const RenderState& st, const RenderSettings& rs) {
         const std::array<float, kFloatsPerPixel> v = pixel_floats(p);
         for (float f : v)
             if (!std::isfinite(f)) fail("pixel " + std::to_string(i) + " has a non-finite sum");
-        if (p.alpha < 0 || p.alpha > float(p.n) || p.alpha_even < 0 || p.alpha_even > p.alpha ||
-            p.finger < -1 || p.id < 0)
+        const float hits = p.features.alpha, even_hits = p.features_even.alpha;
+        if (hits < 0 || hits > float(p.n) || even_hits < 0 || even_hits > hits || p.finger < -1 ||
+            p.id < 0)
             fail("pixel " + std::to_string(i) + " has sums out of range");
         if (st.active[i] > 1) fail("pixel " + std::to_string(i) + " has a bad active flag");
         const bool ok = st.active[i]

@@ -23,16 +23,33 @@
 
 namespace blanch {
 
+/// The sums of a pixel's AOVs over the samples whose path hit something; `alpha` counts them.
+struct FeatureSums {
+    Rgb albedo{0, 0, 0}, shader{0, 0, 0};
+    Vec3 normal{0, 0, 0};
+    float depth = 0, alpha = 0, dq = 0;
+
+    void add(const PathSample& ps) {
+        alpha += 1;
+        albedo += ps.aovs.albedo;
+        shader += ps.aovs.shader_albedo;
+        dq += ps.aovs.dq;
+        normal += ps.normal;
+        depth += ps.depth;
+    }
+    FeatureSums operator-(const FeatureSums& o) const {
+        return {albedo - o.albedo, shader - o.shader, normal - o.normal,
+                depth - o.depth,   alpha - o.alpha,   dq - o.dq};
+    }
+};
+
 /// A pixel's sums over the samples it has taken, in sample-index order. The *_even sums are
 /// the even-indexed samples' share: with the totals they give the two half buffers the
 /// adaptive sampler's error estimate and the denoiser (core/film_denoise.h) read.
 struct PixelSums {
-    Rgb L{0, 0, 0}, L_even{0, 0, 0}, albedo{0, 0, 0}, shader{0, 0, 0};
-    Vec3 normal{0, 0, 0};
-    float depth = 0, alpha = 0, dq = 0, finger = -1, id = 0;
-    Rgb albedo_even{0, 0, 0}, shader_even{0, 0, 0};
-    Vec3 normal_even{0, 0, 0};
-    float depth_even = 0, alpha_even = 0, dq_even = 0;
+    Rgb L{0, 0, 0}, L_even{0, 0, 0};
+    FeatureSums features, features_even;
+    float finger = -1, id = 0;
     uint32_t n = 0;  // samples taken (finite or dropped): the next sample index
 };
 

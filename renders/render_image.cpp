@@ -91,26 +91,25 @@ double RenderStats::mean_spp() const {
 
 namespace {
 
-/// One half's means in film_half_layers() order: the beauty over `n` samples, the features
-/// over the `hits` of them that hit something.
-void write_half(Rgb L, float n, Rgb albedo, Vec3 normal, float depth, Rgb shader, float dq,
-                float hits, float* px) {
-    const float inv = n > 0 ? 1.0f / n : 0.0f, inv_hit = hits > 0 ? 1.0f / hits : 0.0f;
-    const Vec3 nn = length(normal) > 0 ? normalize(normal) : Vec3(0);
+/// One half's means in film_half_layers() order: the beauty over its `n` samples, the features
+/// over those of them that hit something.
+void write_half(Rgb L, float n, const FeatureSums& f, float* px) {
+    const float inv = n > 0 ? 1.0f / n : 0.0f, inv_hit = f.alpha > 0 ? 1.0f / f.alpha : 0.0f;
+    const Vec3 nn = length(f.normal) > 0 ? normalize(f.normal) : Vec3(0);
     const float v[kHalfChannels] = {L.x * inv,
                                     L.y * inv,
                                     L.z * inv,
-                                    albedo.x * inv_hit,
-                                    albedo.y * inv_hit,
-                                    albedo.z * inv_hit,
+                                    f.albedo.x * inv_hit,
+                                    f.albedo.y * inv_hit,
+                                    f.albedo.z * inv_hit,
                                     nn.x,
                                     nn.y,
                                     nn.z,
-                                    depth * inv_hit,
-                                    shader.x * inv_hit,
-                                    shader.y * inv_hit,
-                                    shader.z * inv_hit,
-                                    dq * inv_hit};
+                                    f.depth * inv_hit,
+                                    f.shader.x * inv_hit,
+                                    f.shader.y * inv_hit,
+                                    f.shader.z * inv_hit,
+                                    f.dq * inv_hit};
     std::copy(v, v + kHalfChannels, px);
 }
 
@@ -118,12 +117,9 @@ void write_half(Rgb L, float n, Rgb albedo, Vec3 normal, float depth, Rgb shader
 /// has no odd half and shows its even one twice (no variance is seen there).
 void write_halves(const PixelSums& p, float* px) {
     const float n_even = float((p.n + 1) / 2), n_odd = float(p.n / 2);
-    write_half(p.L_even, n_even, p.albedo_even, p.normal_even, p.depth_even, p.shader_even,
-               p.dq_even, p.alpha_even, px);
+    write_half(p.L_even, n_even, p.features_even, px);
     if (n_odd > 0)
-        write_half(p.L - p.L_even, n_odd, p.albedo - p.albedo_even, p.normal - p.normal_even,
-                   p.depth - p.depth_even, p.shader - p.shader_even, p.dq - p.dq_even,
-                   p.alpha - p.alpha_even, px + kHalfChannels);
+        write_half(p.L - p.L_even, n_odd, p.features - p.features_even, px + kHalfChannels);
     else
         std::copy(px, px + kHalfChannels, px + kHalfChannels);
 }
@@ -134,22 +130,23 @@ void write_pixel(const PixelSums& p, float* px) {
     px[0] = c.x;
     px[1] = c.y;
     px[2] = c.z;
-    px[3] = p.alpha * inv;
-    float inv_hit = p.alpha > 0 ? 1.0f / p.alpha : 0.0f;
-    Rgb a = p.albedo * inv_hit;
-    Vec3 n = length(p.normal) > 0 ? normalize(p.normal) : Vec3(0);
+    const FeatureSums& f = p.features;
+    px[3] = f.alpha * inv;
+    float inv_hit = f.alpha > 0 ? 1.0f / f.alpha : 0.0f;
+    Rgb a = f.albedo * inv_hit;
+    Vec3 n = length(f.normal) > 0 ? normalize(f.normal) : Vec3(0);
     px[4] = a.x;
     px[5] = a.y;
     px[6] = a.z;
     px[7] = n.x;
     px[8] = n.y;
     px[9] = n.z;
-    px[10] = p.depth * inv_hit;
-    Rgb sa = p.shader * inv_hit;
+    px[10] = f.depth * inv_hit;
+    Rgb sa = f.shader * inv_hit;
     px[11] = sa.x;
     px[12] = sa.y;
     px[13] = sa.z;
-    px[14] = p.dq * inv_hit;
+    px[14] = f.dq * inv_hit;
     px[15] = p.finger;
     px[16] = p.id;
     px[17] = float(p.n);
@@ -165,20 +162,8 @@ void accumulate(PixelSums& p, const PathSample& ps, int s) {
         p.id = float(ps.object_id);
     }
     if (ps.hit) {
-        p.alpha += 1;
-        p.albedo += ps.aovs.albedo;
-        p.shader += ps.aovs.shader_albedo;
-        p.dq += ps.aovs.dq;
-        p.normal += ps.normal;
-        p.depth += ps.depth;
-        if ((s & 1) == 0) {
-            p.alpha_even += 1;
-            p.albedo_even += ps.aovs.albedo;
-            p.shader_even += ps.aovs.shader_albedo;
-            p.dq_even += ps.aovs.dq;
-            p.normal_even += ps.normal;
-            p.depth_even += ps.depth;
-        }
+        p.features.add(ps);
+        if ((s & 1) == 0) p.features_even.add(ps);
     }
 }
 

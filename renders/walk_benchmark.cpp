@@ -96,7 +96,8 @@ WalkRates measure_walks(const Scene& scene, uint64_t count, int threads) {
                           for (size_t i = br.begin(); i != br.end(); ++i) {
                               const Entry& e = entries[i];
                               Pcg32 rng(hash_ints(i, 0x3b1du));
-                              auto r = random_walk(*scene.geometry, e.at, e.sigma_s, e.sigma_t, rng,
+                              auto r = random_walk(*scene.geometry, e.at,
+                                                   WalkMedium{e.sigma_s, e.sigma_t}, rng,
                                                    WalkSettings{}, &stats);
                               if (!r) continue;
                               sum += r->weight;

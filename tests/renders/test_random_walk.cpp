@@ -586,8 +586,8 @@ TEST(RandomWalk, StratifiedDrawsAreUnbiasedAndReducePixelVariance) {
                 Vec3 d = Frame::from_normal(-kUp).to_world(local);
                 WalkRandom rnd =
                     mode == 1 ? WalkRandom::from_sampler(sampler) : WalkRandom(sampler.get_seed());
-                auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d), c.sigma_s,
-                                     c.sigma_t, rnd, settings);
+                auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d),
+                                     WalkMedium{c.sigma_s, c.sigma_t}, rnd, settings);
                 if (!r) continue;
                 pixel += r->weight;
                 sum[mode] += r->weight;
@@ -639,8 +639,8 @@ TEST(RandomWalk, ChannelMfpWeightingIsUnbiasedAndFavoursTheLongChannel) {
         for (int i = 0; i < n; ++i) {
             Pcg32 rng(hash_ints(23, i));
             Vec3 d = cosine_inward(kUp, rng);
-            auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d), c.sigma_s,
-                                 c.sigma_t, rng, settings);
+            auto r = random_walk(thick_slab(), entry_at(thick_slab(), kTop, kUp, d),
+                                 WalkMedium{c.sigma_s, c.sigma_t}, rng, settings);
             if (!r) continue;
             sum += r->weight;
             sum2 += r->weight * r->weight;
