@@ -19,13 +19,8 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/bench/lib.sh"
-compare_defaults "$ROOT/bench/default_job.json" "$ROOT/renders/out/cycles_compare"
-parse_compare_args compare_cycles.sh 2,17 --no-noise-floor NOISE_FLOOR "$@"
-require_blender compare_cycles.sh
-find_blanch compare_cycles.sh build-cycles
-
-mkdir -p "$OUT"
-now() { date +%s.%N; }
+compare_setup compare_cycles.sh 2,17 --no-noise-floor NOISE_FLOOR "$ROOT/bench/default_job.json" \
+  "$ROOT/renders/out/cycles_compare" build-cycles "$@"
 load_before="$(uptime)"
 
 : > "$OUT/runs.tsv"

@@ -24,13 +24,8 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/bench/lib.sh"
-compare_defaults "$ROOT/bench/skin_job.json" "$ROOT/renders/out/sss_compare"
-parse_compare_args compare_sss.sh 2,22 --no-default-job DEFAULT_JOB "$@"
-require_blender compare_sss.sh
-find_blanch compare_sss.sh build-sss2
-
-mkdir -p "$OUT"
-now() { date +%s.%N; }
+compare_setup compare_sss.sh 2,22 --no-default-job DEFAULT_JOB "$ROOT/bench/skin_job.json" \
+  "$ROOT/renders/out/sss_compare" build-sss2 "$@"
 # Run a private copy: a colleague relinking build/blanch mid-run must not swap binaries between
 # the runs (or remove it). BLANCH_SOURCE_DIR is compiled in, so the copy finds scenes/ as well.
 blanch_src="$BLANCH ($(date -r "$BLANCH" '+%F %T'))"

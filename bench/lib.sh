@@ -1,11 +1,20 @@
 # Shared by the bench/compare_*.sh scripts (source it): the options and checks both need before
 # timing.
 
-# compare_defaults JOB OUT: the settings both comparisons start from (64 spp at 512x512 on 2
-# threads, 2 runs each, build/blanch).
-compare_defaults() {
-  JOB="$1" SPP=64 RES=512x512 THREADS=2 RUNS=2 BLANCH="" OUT="$2"
+# compare_setup NAME HELP_LINES FLAG VAR JOB OUT BUILD_DIR ARGS...: what both comparisons do
+# before timing. Starts from JOB, 64 spp at 512x512 on 2 threads, 2 runs each and OUT; reads
+# ARGS (parse_compare_args); checks Blender; finds blanch (find_blanch, BUILD_DIR); makes OUT.
+compare_setup() {
+  local name="$1" help_lines="$2" flag="$3" var="$4" build_dir="$7"
+  JOB="$5" SPP=64 RES=512x512 THREADS=2 RUNS=2 BLANCH="" OUT="$6"
+  shift 7
+  parse_compare_args "$name" "$help_lines" "$flag" "$var" "$@"
+  require_blender "$name"
+  find_blanch "$name" "$build_dir"
+  mkdir -p "$OUT"
 }
+
+now() { date +%s.%N; }
 
 # parse_compare_args NAME HELP_LINES FLAG VAR ARGS...: reads the shared options into JOB SPP RES
 # THREADS RUNS BLANCH OUT, and sets VAR to 1, or to 0 when the script's own switch FLAG is given;
