@@ -8,7 +8,9 @@
 
 #include "analytic_scenes.h"
 #include "bsdf/skin_material.h"
+#include "bsdf/slab_calibration.h"
 #include "core/atomic_file.h"
+#include "core/point_light.h"
 #include "renders/render_image.h"
 #include "scenes/job.h"
 #include "scenes/scene.h"
@@ -236,7 +238,7 @@ Rgb furnace_median_ratio(const std::string& mode, int spp, const std::string& ca
 
 }  // namespace
 
-TEST(Calibration, DefaultSkinJobInAFurnaceLooksItsPhotographedColour) {
+TEST(Calibration, DefaultSkinJobFurnaceBeautyOverShaderAlbedoIsWithin095To103) {
     Rgb shader = furnace_median_ratio("shader", 8, "photo");
     Rgb sss = furnace_median_ratio("subsurface", 32, "photo");
     std::printf("furnace median beauty/shader: shader %.3f %.3f %.3f, subsurface %.3f %.3f %.3f\n",
@@ -254,4 +256,119 @@ TEST(Calibration, DefaultSkinJobInAFurnaceLooksItsPhotographedColour) {
     // "calibration": "none" (no calibration): clearly dark (0.75 0.66 0.64).
     Rgb none = furnace_median_ratio("shader", 8, "none");
     for (int c = 0; c < 3; ++c) EXPECT_LT(none[c], 0.9f) << "uncalibrated channel " << c;
+}
+
+// The thin-part calibration as a loop (docs/rendering.md, "Thin parts"): a "photographed"
+// colour made by rendering a thin slab of known skin medium, and the calibration run on it.
+namespace {
+
+struct ThinSlab {
+    Rgb mean, se;  // over the pixels (each an independent estimate), and its standard error
+    float slab_thickness_m = 0;
+};
+
+// A 40 cm wide slab `thickness_m` thick of skin at `colour` in subsurface mode, its top face
+// filling the view (35° off the normal): in a white furnace, or lit from above only by a
+// distant light (irradiance π, so a white Lambertian top would read 1) with a black surround.
+ThinSlab render_thin_slab(Rgb colour, SkinCalibration calibration, float thickness_m, bool furnace,
+                          int spp) {
+    auto tex = std::make_shared<SkinTextures>();
+    auto img = std::make_shared<Image>(1, 1, 3);
+    img->set_rgb(0, 0, colour);
+    tex->base = Texture(img);
+    SkinParams p;
+    p.mode = SkinMode::Subsurface;
+    p.calibration = calibration;
+    CameraParams cam;
+    cam.at = Vec3(0, 0, 0);
+    cam.from = Vec3(0, std::cos(0.61f), std::sin(0.61f)) * 0.5f;
+    cam.up = Vec3(0, 1, 0);
+    cam.fov_deg = 10;
+    std::shared_ptr<const Light> light =
+        furnace ? std::shared_ptr<const Light>(std::make_shared<EnvironmentLight>(Rgb(1.0f)))
+                : std::make_shared<DirectionalLight>(Vec3(0.2f, -1, 0.1f), Rgb(kPi));
+    Scene s = make_scene(closed_box({-0.2f, -thickness_m, -0.2f}, {0.2f, 0.0f, 0.2f}), Rgb(0.5f),
+                         {light}, cam, 16, 16);
+    s.materials[0] = std::make_unique<SkinMaterial>(tex, FingerCoefficients{}, p);
+    s.geometry->compute_slab_thickness();
+    RenderSettings rs;
+    rs.width = rs.height = 16;
+    rs.spp = spp;
+    rs.max_depth = 16;
+    RenderOptions o;
+    o.quiet = true;
+    RenderResult r = render_image(s, rs, o);
+    EXPECT_EQ(r.stats.invalid_samples, 0u);
+    ThinSlab out;
+    const Image& f = r.film;
+    for (int c = 0; c < 3; ++c) {
+        double sum = 0, sum2 = 0;
+        size_t n = 0;
+        for (size_t px = 0; px < size_t(f.width) * f.height; ++px) {
+            if (f.pixels[px * f.channels + 3] != 1.0f) continue;
+            double v = f.pixels[px * f.channels + c];
+            sum += v, sum2 += v * v, ++n;
+        }
+        EXPECT_EQ(n, size_t(f.width) * f.height);
+        double m = sum / double(n);
+        out.mean[c] = float(m);
+        out.se[c] = float(std::sqrt(std::max(0.0, sum2 / double(n) - m * m) / double(n - 1)));
+    }
+    out.slab_thickness_m = s.geometry->slab_thickness(0, Vec3(0, 1, 0));  // the top face
+    return out;
+}
+
+}  // namespace
+
+// 1. A 5 mm slab of known medium (the walk's albedo given directly: "calibration": "none"),
+//    rendered in a white furnace, is the photographed colour: it holds the light that crossed
+//    the slab from below, as a light box's photo of a finger does.
+// 2. The skin is calibrated to that colour ("photo": the coat inversion for a half-space, then
+//    the walk's albedo lowered for the slab's thickness).
+// 3. The walk's albedo the calibration arrives at is the known medium's within 2 %.
+// 4. Lit from one side only, the calibrated slab renders as the known medium does, within noise.
+// Catches: the thin-part correction skipped (the calibrated albedo comes back too high, and
+// the one-sided render too bright: red by ~5 % at 5 mm), a slab thickness read from the wrong
+// side, and a correction that overshoots.
+//
+// Disabled: it fails today, by the residuals in docs/rendering.md ("The calibration as a loop,
+// measured"), which it prints; run it with --gtest_also_run_disabled_tests. It is the acceptance
+// test of a calibration against the renderer's own slab response.
+TEST(Calibration, DISABLED_ThinSlabCalibratedToItsOwnFurnaceColourRecoversItsMedium) {
+    const Rgb known(0.9f, 0.6f, 0.45f);  // the medium's diffuse albedo, red crossing the slab
+    for (const float d_m : {0.003f, 0.005f, 0.01f}) {
+        const ThinSlab photo = render_thin_slab(known, SkinCalibration::None, d_m, true, 256);
+        EXPECT_NEAR(photo.slab_thickness_m, d_m, 0.02f * d_m);
+        // The calibration's walk albedo for that colour, as the integrator builds it.
+        auto tex = std::make_shared<SkinTextures>();
+        auto img = std::make_shared<Image>(1, 1, 3);
+        img->set_rgb(0, 0, photo.mean);
+        tex->base = Texture(img);
+        SkinParams p;
+        p.mode = SkinMode::Subsurface;
+        p.calibration = SkinCalibration::Photo;
+        SkinMaterial m(tex, FingerCoefficients{}, p);
+        auto entry = std::get<SubsurfaceEntryBxDF>(m.bxdf(SurfaceHit{}));
+        ASSERT_TRUE(entry.thin_part_calibration);
+        const Rgb walk = slab_calibrated_albedo(entry.albedo, entry.mfp_mm, photo.slab_thickness_m,
+                                                IntegratorSettings{}.albedo_inversion);
+        std::printf(
+            "%.0f mm: photographed %.4f %.4f %.4f; half-space inversion %.4f %.4f %.4f; walk "
+            "albedo "
+            "%.4f %.4f %.4f (known %.2f %.2f %.2f)\n",
+            d_m * 1e3f, photo.mean.x, photo.mean.y, photo.mean.z, entry.albedo.x, entry.albedo.y,
+            entry.albedo.z, walk.x, walk.y, walk.z, known.x, known.y, known.z);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(walk[c] / known[c], 1.0f, 0.02f) << "channel " << c;
+
+        const ThinSlab lit_known = render_thin_slab(known, SkinCalibration::None, d_m, false, 256);
+        const ThinSlab lit_calibrated =
+            render_thin_slab(photo.mean, SkinCalibration::Photo, d_m, false, 256);
+        for (int c = 0; c < 3; ++c) {
+            const float diff = lit_calibrated.mean[c] - lit_known.mean[c];
+            const float se = std::hypot(lit_calibrated.se[c], lit_known.se[c]);
+            std::printf("one-sided light, channel %d: known %.4f, calibrated %.4f (%+.2f se)\n", c,
+                        lit_known.mean[c], lit_calibrated.mean[c], diff / se);
+            EXPECT_LT(std::abs(diff), 3 * se) << "channel " << c;
+        }
+    }
 }
