@@ -23,5 +23,6 @@ int cmd_turntable(const Args& args);
 int cmd_farm(const Args& args);
 int cmd_merge(const Args& args);
 int cmd_denoise(const Args& args);
+int cmd_pigment(const Args& args);
 
 }  // namespace blanch::cli

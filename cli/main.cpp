@@ -39,6 +39,8 @@ const Command kCommands[] = {
      "render a sequence on a Slurm cluster: a job array of frame chunks + a gather job"},
     {"denoise", blanch::cli::cmd_denoise,
      "denoise a render's EXR (kept with --denoise) by feature-guided regression"},
+    {"pigment", blanch::cli::cmd_pigment,
+     "predict the hemoglobin pigment sigma_h from spectral skin physics"},
 };
 
 void print_help() {

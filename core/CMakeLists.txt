@@ -9,7 +9,8 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # resolution per axis: 3 x RES^3 fits; the round trip of sRGB albedos stays within 1 % of
 # white at the default (tests/core/test_rgb_to_spectrum.cpp).
 set(SPECTRUM_FIT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cie_1931_observer.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/cie_illuminants.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rgb_to_spectrum_fit.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/cie_illuminants.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reflectance_colour.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/rgb_to_spectrum_fit.cpp)
 list(REMOVE_ITEM CORE_SOURCES ${SPECTRUM_FIT_SOURCES})
 add_library(blanch_spectrum_fit OBJECT ${SPECTRUM_FIT_SOURCES})
 add_executable(rgb_to_spectrum_table generator/rgb_to_spectrum_table_main.cpp

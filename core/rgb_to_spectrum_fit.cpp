@@ -8,9 +8,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/cie_1931_observer.h"
-#include "core/cie_illuminants.h"
-#include "core/xyz_srgb.h"
+#include "core/reflectance_colour.h"
 
 namespace blanch {
 
@@ -18,25 +16,13 @@ namespace {
 
 using Mat3 = std::array<std::array<double, 3>, 3>;
 
-/// Per observer sample: the linear sRGB its reflectance contributes (x̄ȳz̄ · D65 · trapezoid
-/// weight through the sRGB matrix, over ∫ ȳ D65), and its t.
+/// Per observer sample: its colour weight under D65 (core/reflectance_colour.h) and its t.
 struct FitQuadrature {
-    std::array<std::array<double, 3>, kCieSamples> weight{};
+    const std::array<std::array<double, 3>, kCieSamples>& weight = d65_reflectance_weights();
     std::array<double, kCieSamples> t{};
 
     FitQuadrature() {
-        double norm = 0;
-        for (int i = 0; i < kCieSamples; ++i) {
-            double w = (i == 0 || i == kCieSamples - 1) ? 0.5 : 1.0;
-            norm += w * cie_1931_tabulated(i).y * cie_d65_tabulated(i);
-        }
-        for (int i = 0; i < kCieSamples; ++i) {
-            double w = (i == 0 || i == kCieSamples - 1) ? 0.5 : 1.0;
-            Vec3 xyz = cie_1931_tabulated(i) * float(w * cie_d65_tabulated(i) / norm);
-            Rgb c = xyz_to_linear_srgb(xyz);
-            weight[i] = {double(c.x), double(c.y), double(c.z)};
-            t[i] = sigmoid_polynomial_t(kCieFirstNm + kCieStepNm * i);
-        }
+        for (int i = 0; i < kCieSamples; ++i) t[i] = sigmoid_polynomial_t(cie_grid_nm(i));
     }
 };
 
