@@ -12,6 +12,7 @@
 #include "cli/data_dir.h"
 #include "cli/render_setup.h"
 #include "core/error.h"
+#include "scenes/force_trace.h"
 
 #ifdef BLANCH_HAVE_MUJOCO
 #include "geometry/gltf.h"
@@ -49,14 +50,17 @@ int cmd_simulate(const Args& args) {
         "simulate",
         "Simulates a hand grasping an object in MuJoCo with the paper's grip controller (PD\n"
         "toward a reference grasp plus Jacobian-transpose fingertip forces) and writes the\n"
-        "force trace (JSON Lines: time, distal-phalanx normal forces, joint rotations) and a\n"
-        "plot LOG.png beside it. Default scenario: the data folder's scenarios/grip-ramp.json\n"
+        "force trace and a plot LOG.png beside it. The extension of LOG picks the format:\n"
+        ".jsonl JSON Lines (time, distal-phalanx normal forces and contact state, joint\n"
+        "rotations, the held object), .csv the forces only (time_s,thumb,...,pinky). Default "
+        "scenario: the data folder's scenarios/grip-ramp.json\n"
         "(scenes/scenarios/ in the source tree).");
     p.positional("SCENARIO",
                  "scenario file (JSON); default: the data folder's "
                  "scenarios/grip-ramp.json",
                  &scenario_path, false);
-    p.option("-o,--output", "LOG.jsonl", "the trace to write (and LOG.png beside it)", &output);
+    p.option("-o,--output", "LOG.jsonl",
+             "the trace to write, .jsonl or .csv (and LOG.png beside it)", &output);
     p.require("-o");
     p.option("--duration", "S", "simulated seconds (default: the scenario's)", &duration);
     p.option("--rate", "HZ", "log records per second (default: the scenario's, 100)", &rate);
@@ -72,6 +76,10 @@ int cmd_simulate(const Args& args) {
         throw UsageError("--rate must be positive and finite");
     if (!(max_steps >= 1 && max_steps <= 1e15)) throw UsageError("--max-steps must be 1..1e15");
     if (p.given("--seed") && seed < 0) throw UsageError("--seed must be >= 0");
+    if (!trace_format_of_extension(output))
+        throw UsageError("-o " + output +
+                         ": the extension names no trace format; use .jsonl (JSON Lines, with "
+                         "poses and contacts) or .csv (forces only)");
 #ifndef BLANCH_HAVE_MUJOCO
     (void)quiet;
     throw std::runtime_error("blanch was built without MuJoCo: install libmujoco-dev and rebuild");

@@ -340,19 +340,36 @@ std::vector<TraceRecord> parse_json_lines(const std::vector<TextLine>& lines, co
 
 }  // namespace
 
-TraceFormat detect_trace_format(const std::string& path, const std::string& text) {
-    auto ends_with = [&](const char* ext) {
-        std::string e = ext, p = path;
-        std::transform(p.begin(), p.end(), p.begin(),
-                       [](unsigned char c) { return std::tolower(c); });
+std::optional<TraceFormat> trace_format_of_extension(const std::string& path) {
+    std::string p = path;
+    std::transform(p.begin(), p.end(), p.begin(), [](unsigned char c) { return std::tolower(c); });
+    auto ends_with = [&](const std::string& e) {
         return p.size() >= e.size() && p.compare(p.size() - e.size(), e.size(), e) == 0;
     };
     if (ends_with(".csv")) return TraceFormat::Csv;
     if (ends_with(".jsonl") || ends_with(".ndjson") || ends_with(".json"))
         return TraceFormat::JsonLines;
+    return std::nullopt;
+}
+
+TraceFormat detect_trace_format(const std::string& path, const std::string& text) {
     size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
     size_t p = text.find_first_not_of(" \t\r\n", start);
-    return p != std::string::npos && text[p] == '{' ? TraceFormat::JsonLines : TraceFormat::Csv;
+    const TraceFormat content =
+        p != std::string::npos && text[p] == '{' ? TraceFormat::JsonLines : TraceFormat::Csv;
+    const std::optional<TraceFormat> named = trace_format_of_extension(path);
+    if (named && *named != content) {
+        const int line = p == std::string::npos
+                             ? 0
+                             : 1 + int(std::count(text.begin(), text.begin() + long(p), '\n'));
+        throw InputError(path, line,
+                         content == TraceFormat::JsonLines
+                             ? "the content is JSON Lines (a line starts with '{') but the "
+                               "extension says CSV: rename the file to .jsonl"
+                             : "the content is CSV (no line starts with '{') but the extension "
+                               "says JSON Lines: rename the file to .csv");
+    }
+    return content;
 }
 
 ForceTrace parse_trace(const std::string& text, const std::string& path,

@@ -1,6 +1,7 @@
 // A recorded force trace from a grasping simulation (DESIGN.md, "Contracts: force traces"):
 // per record a time, the contact force on each finger in newtons, and optionally a pose of
-// the hand (WebXR joint name -> local rotation quaternion). Two formats, read by one reader:
+// the hand (WebXR joint name -> local rotation quaternion). Two formats, read by one reader,
+// told apart by content (an extension that names the other format is an error):
 //   CSV:        header `time_s,thumb,index,middle,ring,pinky` (any subset and order of the
 //               finger columns; a missing finger column means 0 N), one record per row;
 //   JSON Lines: one object per line, {"t": s, "forces": {finger: N},
@@ -48,8 +49,13 @@ struct ForceTrace {
 
 enum class TraceFormat { Csv, JsonLines };
 
-/// The format of a trace: by extension (.csv; .jsonl, .ndjson, .json), else by content (a
-/// first non-blank character '{' means JSON Lines).
+/// The format a file name's extension names: .csv CSV; .jsonl, .ndjson, .json JSON Lines;
+/// none for any other extension (case-insensitive).
+std::optional<TraceFormat> trace_format_of_extension(const std::string& path);
+
+/// The format of a trace as its content shows (a first non-blank character '{' means JSON
+/// Lines, anything else CSV). Throws InputError(path, line, what) naming both when the
+/// extension names the other format (a JSON Lines log saved as .csv, say).
 TraceFormat detect_trace_format(const std::string& path, const std::string& text);
 
 /// Parses trace text as if it were the file `path`. `known_joints` are the joint names a

@@ -1,9 +1,11 @@
-// JSON Lines trace writer; see log_writer.h.
+// Force trace writers (JSON Lines and CSV); see log_writer.h.
 #include "sim/log_writer.h"
 
 #include <cstdio>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
+#include "scenes/force_trace.h"
 
 namespace blanch::sim {
 
@@ -70,8 +72,27 @@ std::string trace_text(const SimResult& r) {
     return t;
 }
 
+std::string trace_csv_text(const SimResult& r) {
+    std::string t =
+        "# blanch simulate: forces only; the JSON Lines form (.jsonl) also has the pose, the "
+        "contact state and the held object\ntime_s";
+    for (const char* f : kFingerNames) t += std::string(",") + f;
+    t += "\n";
+    for (const SimSample& s : r.samples) {
+        t += num(s.t_s, "%.6g");
+        for (double f : s.forces_n) t += "," + num(f, "%.6f");
+        t += "\n";
+    }
+    return t;
+}
+
 void write_trace(const std::string& path, const SimResult& r) {
-    write_text_file(path, trace_text(r));
+    const std::optional<TraceFormat> format = trace_format_of_extension(path);
+    if (!format)
+        throw InputError(path,
+                         "the extension names no trace format: use .jsonl (JSON Lines, "
+                         "with poses and contacts) or .csv (forces only)");
+    write_text_file(path, *format == TraceFormat::Csv ? trace_csv_text(r) : trace_text(r));
 }
 
 }  // namespace blanch::sim

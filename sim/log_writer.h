@@ -1,4 +1,6 @@
-// The simulation log in the JSON Lines force-trace format (DESIGN.md "Contracts"; read by
+// The simulation log in the force-trace formats of scenes/force_trace.h, chosen by the file's
+// extension: CSV (.csv: time_s and the five forces, nothing else) or JSON Lines (.jsonl; the
+// JSON Lines form (DESIGN.md "Contracts"; read by
 // scenes/force_trace.h): one record per line, {"t": s, "forces": {finger: N}, "contact":
 // {finger: {"cop_mm": [x, y], "spread_mm": s, "dip_deg": d}} (CoP and spread only while the
 // phalanx presses; sim/contact_probe.h), "joints":
@@ -19,6 +21,11 @@ std::string trace_line(const SimSample& s);
 std::string object_header_line(const ObjectShape& object);
 /// The header, then all records, newline-terminated.
 std::string trace_text(const SimResult& r);
+/// The CSV form: a comment saying what it leaves out, the header
+/// `time_s,thumb,index,middle,ring,pinky`, then one row of forces per record.
+std::string trace_csv_text(const SimResult& r);
+/// Writes the form `path`'s extension names (trace_format_of_extension); InputError for an
+/// extension that names none.
 void write_trace(const std::string& path, const SimResult& r);
 
 }  // namespace blanch::sim

@@ -148,11 +148,20 @@ TEST(TraceParsing, JsonLinesWithBomCrlfForcesAndJoints) {
     EXPECT_EQ(t.records[2].line, 4);
 }
 
-TEST(TraceParsing, FormatByExtensionThenContent) {
-    EXPECT_EQ(detect_trace_format("a.csv", "{"), TraceFormat::Csv);
-    EXPECT_EQ(detect_trace_format("a.jsonl", "time_s"), TraceFormat::JsonLines);
+TEST(TraceParsing, FormatByContentAndAMismatchedExtensionIsNamed) {
     EXPECT_EQ(detect_trace_format("a.log", "\xEF\xBB\xBF  {\"t\": 0}"), TraceFormat::JsonLines);
     EXPECT_EQ(detect_trace_format("a.log", "time_s,index\n"), TraceFormat::Csv);
+    EXPECT_EQ(detect_trace_format("a.CSV", "time_s,index\n"), TraceFormat::Csv);
+    EXPECT_EQ(detect_trace_format("a.ndjson", "\n{\"t\": 0}"), TraceFormat::JsonLines);
+    // A JSON Lines log saved as .csv (and the other way round): the error names the file, the
+    // first line of content and both formats.
+    expect_error("\n{\"t\": 0, \"forces\": {\"index\": 1}}\n", "sim.csv", 2,
+                 "content is JSON Lines");
+    expect_error("time_s,index\n0,1\n", "t.jsonl", 1, "content is CSV");
+    EXPECT_EQ(trace_format_of_extension("x.jsonl"), TraceFormat::JsonLines);
+    EXPECT_EQ(trace_format_of_extension("x.Csv"), TraceFormat::Csv);
+    EXPECT_FALSE(trace_format_of_extension("x.txt"));
+    EXPECT_FALSE(trace_format_of_extension("csv"));
 }
 
 TEST(TraceParsing, MalformedCsvNamesFileAndLine) {
