@@ -32,7 +32,8 @@ struct SlabRender {
 // white furnace. In a furnace light leaving through the bottom or the sides counts too, so the
 // slab must be thick against the diffusion length: for a pale red (inner albedo 0.95, mean
 // free path 1 mm) that is ~25 mm, and a 4 cm slab transmits enough to read 1.7 % bright.
-SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, int spp) {
+SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, int spp,
+                       WalkBoundary boundary = WalkBoundary::Fast, float roughness = -1) {
     auto tex = std::make_shared<SkinTextures>();
     auto img = std::make_shared<Image>(1, 1, 3);
     img->set_rgb(0, 0, colour);
@@ -40,6 +41,10 @@ SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, i
     SkinParams p;
     p.mode = mode;
     p.calibration = calibration;
+    if (roughness >= 0) {  // one specular lobe of this roughness
+        p.roughness = roughness;
+        p.broad_weight = 0;
+    }
     CameraParams cam;
     cam.at = Vec3(0, 0, 0);
     cam.from = Vec3(0, std::cos(0.61f), std::sin(0.61f)) * 0.5f;
@@ -52,6 +57,7 @@ SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, i
     rs.width = rs.height = 16;
     rs.spp = spp;
     rs.max_depth = 8;
+    rs.integrator.walk.boundary = boundary;
     RenderOptions o;
     o.quiet = true;
     RenderResult r = render_image(s, rs, o);
@@ -184,6 +190,27 @@ TEST(Calibration, SubsurfaceAndShaderModesAgreeOnAThickSlab) {
             EXPECT_NEAR(sss.mean[c] / shader.mean[c], 1.0f, 0.01f)
                 << "channel " << c << " colour " << colour[c];
     }
+}
+
+// The exact walk (real boundary reflection) and the fast one (internal reflection folded into
+// the exit lobe) on a thick slab in a white furnace, where the fast walk's semi-infinite
+// assumption holds: they should agree within 1 %.
+// Disabled: they do not (docs/rendering.md, "Exact and fast on a thick slab"): the exact walk
+// reads 15 % darker at the skin's roughness and 1-10 % darker with a smooth coat. It prints the
+// table; run it with --gtest_also_run_disabled_tests.
+TEST(Calibration, DISABLED_ExactAndFastWalksAgreeOnAThickSlab) {
+    for (float roughness : {0.45f, 0.2f, 0.0f})
+        for (Rgb colour : {kSkin, kPale}) {
+            SlabRender fast = render_slab(colour, SkinMode::Subsurface, SkinCalibration::Photo, 256,
+                                          WalkBoundary::Fast, roughness);
+            SlabRender exact = render_slab(colour, SkinMode::Subsurface, SkinCalibration::Photo,
+                                           256, WalkBoundary::Exact, roughness);
+            Rgb ratio(exact.mean.x / fast.mean.x, exact.mean.y / fast.mean.y,
+                      exact.mean.z / fast.mean.z);
+            std::printf("roughness %.2f, colour %.2f %.2f %.2f: exact / fast %.4f %.4f %.4f\n",
+                        roughness, colour.x, colour.y, colour.z, ratio.x, ratio.y, ratio.z);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(ratio[c], 1.0f, 0.01f) << "channel " << c;
+        }
 }
 
 // The acceptance measure on the default skin job: no lights, a uniform environment of
