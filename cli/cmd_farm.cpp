@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "renders/farm_scripts.h"
+#include "renders/image_tiles.h"
 #include "renders/sbatch.h"
 
 namespace fs = std::filesystem;
@@ -25,10 +26,12 @@ struct FarmArgs {
     int cpus_per_task = 1;
     std::string partition, time_limit;
     bool print_only = false;
-    void add_to(ArgParser& p, const std::string& parts) {
-        p.option("--tasks", "N", "tasks of the job array: the " + parts + " split into N parts",
-                 &tasks);
-        p.require("--tasks");
+    void add_to(ArgParser& p, const std::string& parts, bool with_tasks = true) {
+        if (with_tasks) {
+            p.option("--tasks", "N", "tasks of the job array: the " + parts + " split into N parts",
+                     &tasks);
+            p.require("--tasks");
+        }
         p.option("--cpus-per-task", "C",
                  "CPUs Slurm gives each task (default 1); each renders with C threads",
                  &cpus_per_task);
@@ -65,11 +68,12 @@ std::string blanch_binary() {
 // blanch, the command, and every item of the farm's command line that is not the farm's own,
 // with the positional JOB and the path options made absolute.
 std::vector<std::string> task_command(const std::string& command, const ArgParser& p,
-                                      const std::set<std::string>& path_options) {
+                                      const std::set<std::string>& path_options,
+                                      const std::set<std::string>& skip = {}) {
     std::vector<std::string> cmd = {blanch_binary(), command};
     const std::set<std::string> farm = FarmArgs::names();
     for (const ArgParser::Item& item : p.items()) {
-        if (farm.count(item.name)) continue;
+        if (farm.count(item.name) || skip.count(item.name)) continue;
         if (item.name.empty()) {
             cmd.push_back(absolute(item.value));
             continue;
@@ -89,6 +93,17 @@ std::string job_name(const std::string& dir) {
     return n;
 }
 
+// The scripts' settings: the job named after `name_path`, logs in `farm`/logs.
+FarmSettings farm_settings(const FarmArgs& f, const std::string& name_path, const fs::path& farm) {
+    FarmSettings s;
+    s.job_name = job_name(name_path);
+    s.log_dir = (farm / "logs").string();
+    s.partition = f.partition;
+    s.time_limit = f.time_limit;
+    s.cpus_per_task = f.cpus_per_task;
+    return s;
+}
+
 // Writes DIR/farm/render.sbatch and gather.sbatch and submits them (or says how).
 int submit_sequence(const std::string& command, const std::string& dir_arg, int frame_count,
                     const FarmArgs& f, const std::vector<std::string>& cmd,
@@ -97,12 +112,7 @@ int submit_sequence(const std::string& command, const std::string& dir_arg, int 
     const fs::path farm = fs::path(dir) / "farm";
     check_sbatch_path(farm.string());
     const std::vector<FrameRange> chunks = split_frames(frame_count, f.tasks);
-    FarmSettings s;
-    s.job_name = job_name(dir);
-    s.log_dir = (farm / "logs").string();
-    s.partition = f.partition;
-    s.time_limit = f.time_limit;
-    s.cpus_per_task = f.cpus_per_task;
+    const FarmSettings s = farm_settings(f, dir, farm);
     std::vector<std::vector<std::string>> parts;
     std::string list;
     for (const FrameRange& c : chunks) {
@@ -161,6 +171,79 @@ int farm_submit_trace(const Args& args) {
                            task_command("trace", p, {"--log", "--output"}), "sheet.png, trace.mp4");
 }
 
+// OUT's folder/farm/<stem>/: tiles.sbatch, an array of `blanch render --tile K/N` into
+// tile_K.exr there, and merge.sbatch after it: `blanch merge` of the tiles into OUT.exr.
+int farm_submit_still(const Args& args) {
+    JobOverrides o;
+    FarmArgs f;
+    int tiles = 0;
+    std::string exposure;
+    ArgParser p(
+        "farm submit-still",
+        "Renders one still on a Slurm cluster in --tiles N parts: writes\n"
+        "<OUT's folder>/farm/<OUT's name>/tiles.sbatch, a job array whose task k renders\n"
+        "tile k+1 of N (blanch render --tile K/N, horizontal bands) into tile_K.exr there,\n"
+        "and merge.sbatch, submitted to run after every tile succeeds, which merges them\n"
+        "into OUT.exr (+ .png) with every layer (blanch merge). With a fixed number of\n"
+        "samples OUT.exr is the image rendered whole, bit for bit; adaptive sampling\n"
+        "uses the pixel metric per tile (docs/farm.md). Then submits both, unless\n"
+        "--print. The render options below go to every tile.");
+    o.add_to(p, JobOverrides::kAll & ~(JobOverrides::kThreads | JobOverrides::kQuiet));
+    p.option("-o,--output", "OUT.exr", "the merged image (and OUT.png, its preview)", &o.output);
+    p.require("-o");
+    p.option("--exposure", "EV", "scale the merged image's PNG preview by 2^EV", &exposure);
+    p.option("--tiles", "N", "tiles of the image, one task each", &tiles);
+    p.require("--tiles");
+    f.add_to(p, "", false);  // --tiles is the task count
+    if (!p.parse(args)) return 0;
+    f.tasks = tiles;
+    f.check();
+    if (o.output.size() < 5 || o.output.substr(o.output.size() - 4) != ".exr")
+        throw UsageError("-o " + o.output + ": the merged still is an EXR, e.g. -o still.exr");
+    const Job job = load_job_with_overrides(o);
+    tile_rect(tiles, tiles, job.render.width, job.render.height);  // N <= rows
+    const std::string out = absolute(o.output);
+    const fs::path farm = fs::path(out).parent_path() / "farm" / fs::path(out).stem();
+    check_sbatch_path(farm.string());
+    const FarmSettings s = farm_settings(f, out, farm);
+    std::vector<std::string> cmd =
+        task_command("render", p, {}, {"--output", "--exposure", "--tiles"});
+    std::vector<std::vector<std::string>> parts;
+    std::vector<std::string> merge = {blanch_binary(), "merge"};
+    for (int k = 1; k <= tiles; ++k) {
+        const std::string tile = (farm / ("tile_" + std::to_string(k) + ".exr")).string();
+        parts.push_back({"--tile", std::to_string(k) + "/" + std::to_string(tiles), "-o", tile});
+        merge.push_back(tile);
+    }
+    merge.insert(merge.end(), {"-o", out});
+    if (!exposure.empty()) merge.insert(merge.end(), {"--exposure", exposure});
+    fs::create_directories(s.log_dir);
+    const std::string tiles_script = (farm / "tiles.sbatch").string();
+    const std::string merge_script = (farm / "merge.sbatch").string();
+    write_text_file(
+        tiles_script,
+        array_script(s, "tiles",
+                     "blanch render of " + out + " in " + std::to_string(tiles) + " tiles of " +
+                         std::to_string(job.render.width) + "x" + std::to_string(job.render.height),
+                     cmd, parts));
+    write_text_file(merge_script, single_script(s, "merge", "blanch merge of the tiles into " + out,
+                                                merge, false));
+    std::cout << "wrote " << tiles_script << " (" << tiles << " tiles)\nwrote " << merge_script
+              << " (" << out << ")\n";
+    if (f.print_only) {
+        std::cout << "submit with:\n  jid=$(sbatch --parsable " << shell_word(tiles_script)
+                  << ")\n  sbatch --dependency=afterok:${jid%%;*} " << shell_word(merge_script)
+                  << "\n";
+        return 0;
+    }
+    const std::string array_id = sbatch_submit(tiles_script);
+    const std::string merge_id = sbatch_submit(merge_script, {"--dependency=afterok:" + array_id});
+    std::cout << "job " << array_id << ": render array of " << tiles << " tiles\njob " << merge_id
+              << ": merge, after every tile of " << array_id << " succeeds\nlogs in " << s.log_dir
+              << "\n";
+    return 0;
+}
+
 int farm_submit_turntable(const Args& args) {
     TurntableArgs a;
     FarmArgs f;
@@ -186,18 +269,23 @@ int cmd_farm(const Args& args) {
         return farm_submit_trace({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "submit-turntable")
         return farm_submit_turntable({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "submit-still")
+        return farm_submit_still({args.begin() + 1, args.end()});
     ArgParser p("farm",
                 "Renders on a Slurm cluster (docs/farm.md). Subcommands:\n"
                 "  submit            a force-trace sequence: a job array of frame chunks plus a\n"
                 "                    gather job (sheet, MP4)\n"
                 "  submit-turntable  a turntable, the same way\n"
+                "  submit-still      one image in tiles, a job array plus a merge job\n"
                 "Run 'blanch farm <subcommand> --help' for its options.");
     std::string sub;
-    p.positional("SUBCOMMAND", "submit or submit-turntable", &sub, false);
+    p.positional("SUBCOMMAND", "submit, submit-turntable or submit-still", &sub, false);
     if (!p.parse(args)) return 0;
-    if (sub.empty()) throw UsageError("farm needs a subcommand: submit or submit-turntable");
-    throw UsageError("unknown subcommand '" + sub +
-                     "' (expected submit or submit-turntable; see blanch farm --help)");
+    if (sub.empty())
+        throw UsageError("farm needs a subcommand: submit, submit-turntable or submit-still");
+    throw UsageError(
+        "unknown subcommand '" + sub +
+        "' (expected submit, submit-turntable or submit-still; see blanch farm --help)");
 }
 
 }  // namespace blanch::cli

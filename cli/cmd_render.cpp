@@ -16,8 +16,11 @@
 #include "cli/render_setup.h"
 #include "cli/version.h"
 #include "core/error.h"
+#include "renders/image_tiles.h"
 #include "renders/render_checkpoint.h"
 #include "renders/render_image.h"
+
+namespace fs = std::filesystem;
 
 namespace blanch::cli {
 
@@ -40,6 +43,7 @@ struct RenderArgs {
     double time_limit_s = 0;
     std::string checkpoint;
     double checkpoint_interval_s = 60;
+    std::string tile, crop;
 };
 
 // False when --help was answered.
@@ -68,12 +72,41 @@ bool parse_render_args(const Args& args, RenderArgs& a) {
              &a.checkpoint);
     p.option("--checkpoint-interval", "S", "seconds between checkpoints (default 60)",
              &a.checkpoint_interval_s);
+    p.option("--tile", "K/N",
+             "render only tile K of N (horizontal bands of whole rows, from 1) into OUT.exr, "
+             "which records where the tile lies; blanch merge assembles the tiles, bit-identical "
+             "to the whole render at a fixed --spp (docs/farm.md)",
+             &a.tile);
+    p.option("--crop", "X0,Y0,X1,Y1",
+             "render only the pixels X0 <= x < X1, Y0 <= y < Y1, as --tile does", &a.crop);
     if (!p.parse(args)) return false;
     if (!(a.time_limit_s >= 0 && a.time_limit_s <= 1e7))
         throw UsageError("--time-limit must be in [0, 1e7] seconds");
     if (!(a.checkpoint_interval_s >= 0.1 && a.checkpoint_interval_s <= 1e7))
         throw UsageError("--checkpoint-interval must be in [0.1, 1e7] seconds");
+    if (!a.tile.empty() && !a.crop.empty()) throw UsageError("give --tile or --crop, not both");
+    if ((!a.tile.empty() || !a.crop.empty()) && (!a.checkpoint.empty() || a.time_limit_s > 0))
+        throw UsageError(
+            "--tile and --crop render a part whole: not with --checkpoint or --time-limit");
     return true;
+}
+
+// --tile / --crop: the rectangle the render is limited to, checked against the job's image.
+void limit_to_tile(const RenderArgs& a, Job& job, RenderOptions& ro) {
+    if (fs::path(job.output).extension() != ".exr")
+        throw UsageError("-o " + job.output +
+                         ": a tile is an EXR (every layer, and where it lies), e.g. -o "
+                         "tile_1.exr");
+    ro.crop = a.tile.empty() ? parse_crop(a.crop, job.render.width, job.render.height)
+                             : parse_tile(a.tile, job.render.width, job.render.height);
+    // The image metric's allocation needs the whole image's noise; a tile has its own
+    // pixels only, and the pixel metric decides from those (docs/farm.md).
+    if (job.render.noise_threshold > 0 && job.render.noise_metric == NoiseMetric::Image) {
+        job.render.noise_metric = NoiseMetric::Pixel;
+        if (!a.o.quiet)
+            std::cerr << "blanch render: note: adaptive sampling of a tile uses the pixel "
+                         "metric (--noise-metric pixel)\n";
+    }
 }
 
 // --checkpoint: the file, the key that ties it to this job and these settings, the state a
@@ -163,7 +196,10 @@ void print_render_summary(const Job& job, const RenderedJob& rendered) {
     if (r.stats.refused_rays)
         std::cerr << ", " << r.stats.refused_rays << " non-finite rays refused";
     // bench/denoise_error.py parses "denoised in S s" (part of the seconds above).
-    if (job.render.denoise) {
+    const bool tile = r.film.width != job.render.width || r.film.height != job.render.height;
+    if (job.render.denoise && tile) {
+        std::cerr << ", not denoised (blanch merge denoises the whole image)";
+    } else if (job.render.denoise) {
         char d[48];
         std::snprintf(d, sizeof d, ", denoised in %.2f s", r.stats.denoise_seconds);
         std::cerr << d;
@@ -184,6 +220,7 @@ int cmd_render(const Args& args) {
     std::signal(SIGTERM, on_interrupt);
     Job job = load_job_with_overrides(a.o);
     RenderOptions ro = render_options(a.o);
+    if (!a.tile.empty() || !a.crop.empty()) limit_to_tile(a, job, ro);
     CheckpointUse checkpoint;
     checkpoint.path = a.checkpoint;
     if (!a.checkpoint.empty()) checkpoint.attach(a, job, ro);

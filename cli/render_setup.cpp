@@ -9,6 +9,7 @@
 #include "cli/data_dir.h"
 #include "core/enum_names.h"
 #include "core/error.h"
+#include "renders/image_tiles.h"
 
 namespace fs = std::filesystem;
 
@@ -102,7 +103,12 @@ RenderedJob render_and_write(const Job& job, const RenderOptions& ro, const Outp
     GltfAsset asset = load_scene_asset(job);
     RenderedJob r{build_scene(job, asset), {}, {}};
     r.result = render_image(r.scene, job.render, ro);
-    r.written = write_render_output(job.output, r.result.film, out);
+    if (ro.crop.width() > 0) {
+        write_tile(job.output, r.result.film, ro.crop, job.render.width, job.render.height);
+        r.written = {job.output};
+    } else {
+        r.written = write_render_output(job.output, r.result.film, out);
+    }
     return r;
 }
 

@@ -105,7 +105,7 @@ std::string array_script(const FarmSettings& s, const std::string& stem, const s
 }
 
 std::string single_script(const FarmSettings& s, const std::string& stem, const std::string& what,
-                          const std::vector<std::string>& command) {
+                          const std::vector<std::string>& command, bool threads) {
     std::ostringstream o;
     intro(o, what);
     o << "#SBATCH --job-name=" << s.job_name << "-" << stem << "\n";
@@ -113,7 +113,9 @@ std::string single_script(const FarmSettings& s, const std::string& stem, const 
     common_header(o, s);
     o << "set -euo pipefail\n";
     o << "echo \"blanch farm: " << stem << " on $(hostname)\"\n";
-    o << "exec " << words(command) << " --threads " << s.cpus_per_task << "\n";
+    o << "exec " << words(command);
+    if (threads) o << " --threads " << s.cpus_per_task;
+    o << "\n";
     return o.str();
 }
 

@@ -41,9 +41,10 @@ std::string array_script(const FarmSettings& s, const std::string& stem, const s
                          const std::vector<std::string>& command,
                          const std::vector<std::vector<std::string>>& per_task);
 
-/// A one-task script running `command` followed by `--threads <cpus_per_task>` (the gather).
+/// A one-task script running `command`, followed by `--threads <cpus_per_task>` if `threads`
+/// (the gather; a merge takes no threads).
 std::string single_script(const FarmSettings& s, const std::string& stem, const std::string& what,
-                          const std::vector<std::string>& command);
+                          const std::vector<std::string>& command, bool threads = true);
 
 /// A word for a POSIX shell: quoted unless it is made of safe characters only.
 std::string shell_word(const std::string& s);

@@ -201,6 +201,10 @@ class RenderLoop {
     const Scene& scene_;
     const RenderSettings& rs_;
     const RenderOptions& opt_;
+    // The pixels rendered (the crop, or the whole image) and the settings as the stopping rule
+    // sees them: the rectangle's size.
+    const PixelRect window_;
+    const RenderSettings window_rs_;
     RenderResult& result_;
     const bool adaptive_, checkpointing_;
     const std::vector<int> ends_;
@@ -223,6 +227,17 @@ class RenderLoop {
     Clock::time_point last_checkpoint_ = Clock::now();
 };
 
+PixelRect render_window(const RenderSettings& rs, const RenderOptions& opt) {
+    return opt.crop.width() > 0 ? opt.crop : PixelRect{0, 0, rs.width, rs.height};
+}
+
+RenderSettings window_settings(const RenderSettings& rs, const PixelRect& window) {
+    RenderSettings w = rs;
+    w.width = window.width();
+    w.height = window.height();
+    return w;
+}
+
 bool progressive_render(const RenderSettings& rs, const RenderOptions& opt) {
     return rs.noise_threshold > 0 || opt.time_limit_s > 0 || bool(opt.on_round) ||
            bool(opt.on_checkpoint) || opt.resume;
@@ -233,22 +248,24 @@ RenderLoop::RenderLoop(const Scene& scene, const RenderSettings& rs, const Rende
     : scene_(scene),
       rs_(rs),
       opt_(opt),
+      window_(render_window(rs, opt)),
+      window_rs_(window_settings(rs, window_)),
       result_(result),
       adaptive_(rs.noise_threshold > 0),
       checkpointing_(bool(opt.on_checkpoint)),
       ends_(round_ends(rs.spp, progressive_render(rs, opt), rs.min_spp)),
-      n_pixels_(size_t(rs.width) * size_t(rs.height)),
-      tiles_x_((rs.width + kTile - 1) / kTile),
-      n_tiles_(tiles_x_ * ((rs.height + kTile - 1) / kTile)),
+      n_pixels_(size_t(window_.width()) * size_t(window_.height())),
+      tiles_x_((window_.width() + kTile - 1) / kTile),
+      n_tiles_(tiles_x_ * ((window_.height() + kTile - 1) / kTile)),
       refused_before_(scene.geometry->refused_rays()),
       checkpoint_interval_(opt.checkpoint_interval_s),
       integrator_(scene, rs.max_depth, opt.strategy, rs.integrator),
       progress_(opt.label, uint64_t(n_pixels_) * uint64_t(rs.spp), "samples", opt.quiet) {
     result_.stats.threads =
         int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
-    result_.stats.width = rs.width;
-    result_.stats.height = rs.height;
-    result_.film = Image(rs.width, rs.height, film_channels(rs.denoise));
+    result_.stats.width = window_.width();
+    result_.stats.height = window_.height();
+    result_.film = Image(window_.width(), window_.height(), film_channels(rs.denoise));
     result_.film.channel_names.assign(kChannels, kChannels + kNumChannels);
     if (rs.denoise)
         for (const char* half : {"even.", "odd."})
@@ -265,8 +282,8 @@ RenderLoop::RenderLoop(const Scene& scene, const RenderSettings& rs, const Rende
 // as progress: each pixel's samples, and those adaptive sampling skipped.
 void RenderLoop::start_or_resume() {
     if (!opt_.resume) {
-        st_.width = rs_.width;
-        st_.height = rs_.height;
+        st_.width = window_.width();
+        st_.height = window_.height();
         st_.sums.assign(n_pixels_, PixelSums{});
         st_.active.assign(n_pixels_, 1);
         return;
@@ -300,7 +317,9 @@ void RenderLoop::run() {
     }
     if (stopped_ && checkpointing_) hand_over();
     progress_.finish();
-    if (rs_.denoise) denoise();
+    // A tile keeps its halves and is denoised after the merge: the denoiser's windows reach
+    // across a tile's border, so a tile denoised alone would show it.
+    if (rs_.denoise && opt_.crop.width() == 0) denoise();
     collect_stats(cpu0);
 }
 
@@ -331,7 +350,8 @@ void RenderLoop::render_tile(int tile, size_t round, int end, Sampler& sampler) 
         return;
     }
     const int x0 = (tile % tiles_x_) * kTile, y0 = (tile / tiles_x_) * kTile;
-    const int x1 = std::min(x0 + kTile, rs_.width), y1 = std::min(y0 + kTile, rs_.height);
+    const int x1 = std::min(x0 + kTile, window_.width());
+    const int y1 = std::min(y0 + kTile, window_.height());
     TileCounts counts;
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) render_pixel(x, y, end, sampler, counts);
@@ -341,11 +361,11 @@ void RenderLoop::render_tile(int tile, size_t round, int end, Sampler& sampler) 
     advance(counts.samples, counts.samples);
 }
 
-// Takes a pixel from its own sample count up to `end`, a camera packet at a time; a cancel or a
-// checkpoint's pause stops it between packets, and it keeps the packets it finished. Returns
-// the samples it took.
+// Takes a pixel (x, y of the window) from its own sample count up to `end`, a camera packet at a
+// time; a cancel or a checkpoint's pause stops it between packets, and it keeps the packets it
+// finished. Returns the samples it took.
 int RenderLoop::render_pixel(int x, int y, int end, Sampler& sampler, TileCounts& counts) {
-    const size_t pi = size_t(y) * rs_.width + x;
+    const size_t pi = size_t(y) * size_t(window_.width()) + size_t(x);
     PixelSums& p = st_.sums[pi];
     const int start = int(p.n);
     if (!st_.active[pi] || start >= end) return 0;
@@ -360,7 +380,8 @@ int RenderLoop::render_pixel(int x, int y, int end, Sampler& sampler, TileCounts
             taken = s0;  // the next pass goes on here
             break;
         }
-        trace_packet(x, y, s0, std::min(kPacket, end - s0), sampler, p, counts);
+        trace_packet(window_.x0 + x, window_.y0 + y, s0, std::min(kPacket, end - s0), sampler, p,
+                     counts);
         // After a packet, so that every pass makes progress.
         if (checkpointing_ && Clock::now() - last_checkpoint_ >= checkpoint_interval_)
             pause_ = true;
@@ -370,9 +391,9 @@ int RenderLoop::render_pixel(int x, int y, int end, Sampler& sampler, TileCounts
     return taken - start;
 }
 
-// Samples s0 .. s0+n−1 of pixel (x, y): their camera rays go to Embree as one coherent packet;
-// each path then continues on its own from its first hit. Non-finite samples are counted and
-// dropped; sample 0 sets the pixel's finger and object id.
+// Samples s0 .. s0+n−1 of pixel (x, y) of the image: their camera rays go to Embree as one coherent
+// packet; each path then continues on its own from its first hit. Non-finite samples are counted
+// and dropped; sample 0 sets the pixel's finger and object id.
 void RenderLoop::trace_packet(int x, int y, int s0, int n, Sampler& sampler, PixelSums& p,
                               TileCounts& counts) {
     Ray rays[kPacket];
@@ -405,7 +426,7 @@ void RenderLoop::trace_packet(int x, int y, int s0, int n, Sampler& sampler, Pix
 // pixels that have their share stop.
 void RenderLoop::finish_round(size_t round, int end) {
     if (round == 0) st_.brightness = mean_brightness(st_.sums);
-    advance(stop_converged_pixels(st_.sums, rs_, st_.brightness, end, st_.active, scratch_a_,
+    advance(stop_converged_pixels(st_.sums, window_rs_, st_.brightness, end, st_.active, scratch_a_,
                                   scratch_b_),
             0);
 }
@@ -450,7 +471,12 @@ void RenderLoop::collect_stats(double cpu0) {
 }  // namespace
 
 RenderResult render_image(const Scene& scene, const RenderSettings& rs, const RenderOptions& opt) {
-    check_render_memory(render_memory_bytes(rs.width, rs.height,
+    const PixelRect w = render_window(rs, opt);
+    if (w.x0 < 0 || w.y0 < 0 || w.x1 > rs.width || w.y1 > rs.height || w.height() <= 0)
+        throw std::invalid_argument("render_image: the crop is not inside the image");
+    if (opt.crop.width() > 0 && (opt.resume || opt.on_checkpoint))
+        throw std::invalid_argument("render_image: a crop cannot be checkpointed or resumed");
+    check_render_memory(render_memory_bytes(w.width(), w.height(),
                                             scene.geometry->mesh().triangle_count(), rs.denoise));
     const int threads = opt.threads > 0 ? opt.threads : int(tbb::info::default_concurrency());
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));

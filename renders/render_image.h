@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "renders/image_tiles.h"
 #include "renders/path_integrator.h"
 #include "renders/render_checkpoint.h"
 #include "scenes/scene.h"
@@ -68,6 +69,14 @@ struct RenderOptions {
     /// (check_render_state; std::invalid_argument if it does not fit). Forces progressive
     /// rounds.
     RenderState* resume = nullptr;
+    /// Render only these pixels of the image (a tile, renders/image_tiles.h); width 0: the
+    /// whole image. The film is the rectangle's size and each of its pixels takes the samples
+    /// the whole render gives it (seeded by its place in the image), so with a fixed sample
+    /// count it is that pixel bit for bit. Adaptive sampling's statistics (the brightness, the
+    /// image metric's sum, the 3x3 neighbourhoods) are the rectangle's own. With
+    /// RenderSettings::denoise the film keeps its half buffers undenoised: the merged image is
+    /// denoised (blanch merge). Not with resume or checkpoints.
+    PixelRect crop;
 };
 
 struct RenderStats {

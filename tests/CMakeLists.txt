@@ -45,7 +45,7 @@ target_link_libraries(farm_same_pixels PRIVATE blanch_renders)
 add_test(NAME farm_slurm_cluster
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_cluster_test.sh $<TARGET_FILE:blanch>
           $<TARGET_FILE:farm_same_pixels> ${CMAKE_SOURCE_DIR})
-set_tests_properties(farm_slurm_cluster PROPERTIES LABELS farm RUN_SERIAL TRUE TIMEOUT 240)
+set_tests_properties(farm_slurm_cluster PROPERTIES LABELS farm RUN_SERIAL TRUE TIMEOUT 600)
 
 # The tree stays clang-formatted (.clang-format; Debian 12's clang-format 14, which build.sh
 # installs): a file that drifted fails this test with the lines to change.

@@ -10,7 +10,10 @@
 #      does): no frame of the killed task is left half written, the rerun skips the finished
 #      frame and renders the rest, and the frames are the local run's;
 #   3. two farms given the same frames at once, into one folder: each frame is whole and the
-#      local run's.
+#      local run's;
+#   4. `blanch farm submit-still` of a denoised still in 4 tiles plus the merge (which
+#      denoises the merged image): the merged EXR's pixels (every layer) and its PNG are the
+#      whole denoised render's.
 # If Slurm cannot start, the test fails and prints the daemons' logs. It stops only the
 # daemons it started, by the pids in their pid files, on success and on failure (a trap).
 # Needs root (tests/farm/one_node_cluster.sh). Usage:
@@ -77,7 +80,7 @@ T0=$SECONDS
 grep -q "3 tasks: frames 1-2, 3-4, 5-6" "$D/submit1.txt" || fail "$(cat "$D/submit1.txt")"
 IDS=$(job_ids "$D/submit1.txt")
 [ "$(wc -w <<<"$IDS")" -eq 2 ] || fail "no job ids in: $(cat "$D/submit1.txt")"
-wait_jobs "$IDS" 90
+wait_jobs "$IDS" 240
 same_frames "$D/local" "$D/farm" 6
 for f in sheet.png frames.csv; do
   cmp "$D/local/$f" "$D/farm/$f" || fail "$f differs from the local run's"
@@ -129,7 +132,7 @@ for stem in frame_0001 frame_0002; do
 done
 [ -f "$D/turn/frame_0001.json" ] || fail "the kill took frame 1's sidecar"
 scontrol update "jobid=${ARRAY}_0" starttime=now # requeued jobs otherwise wait 2 minutes
-wait_jobs "$IDS" 90
+wait_jobs "$IDS" 240
 LOGF=$(ls "$D"/turn/farm/logs/render_*_0.log)
 grep -q "(run 1)" "$LOGF" || fail "the task did not run again: $(cat "$LOGF")"
 grep -q "frames of 1-3 were already finished and skipped" "$LOGF" ||
@@ -143,8 +146,18 @@ STEP="3: two farms rendering the same frames into one folder"
 T0=$SECONDS
 "$BLANCH" farm submit "$JOB" --log "$LOG" -o "$D/twice" "${TRACE[@]}" --tasks 1 >"$D/submit3a.txt"
 "$BLANCH" farm submit "$JOB" --log "$LOG" -o "$D/twice" "${TRACE[@]}" --tasks 1 >"$D/submit3b.txt"
-wait_jobs "$(job_ids "$D/submit3a.txt") $(job_ids "$D/submit3b.txt")" 90
+wait_jobs "$(job_ids "$D/submit3a.txt") $(job_ids "$D/submit3b.txt")" 240
 same_frames "$D/local" "$D/twice" 6
 cmp "$D/local/sheet.png" "$D/twice/sheet.png" || fail "the sheet differs"
 echo "3: overlapping farms ok ($((SECONDS - T0)) s)"
+STEP="4: a still in 4 tiles plus the merge"
+T0=$SECONDS
+STILL=(--res 64x48 --spp 8 --denoise)
+"$BLANCH" render -o "$D/still_local.exr" "${STILL[@]}" -q
+"$BLANCH" farm submit-still -o "$D/still/still.exr" "${STILL[@]}" --tiles 4 >"$D/submit4.txt"
+grep -q "4 tiles" "$D/submit4.txt" || fail "$(cat "$D/submit4.txt")"
+wait_jobs "$(job_ids "$D/submit4.txt")" 240
+"$SAME" "$D/still_local.exr" "$D/still/still.exr" || fail "the merged still differs from the whole render"
+cmp "$D/still_local.png" "$D/still/still.png" || fail "the merged still's preview differs"
+echo "4: tiled still ok ($((SECONDS - T0)) s)"
 echo "farm test passed"

@@ -67,9 +67,11 @@ std::set<std::string> help_options(const std::string& help) {
         std::string left = l.substr(
             2, l.find("  ", 2) == std::string::npos ? std::string::npos : l.find("  ", 2) - 2);
         std::istringstream parts(left);
+        // "-o, --output OUT" or "--crop X0,Y0,X1,Y1": the names are the parts starting with -.
         for (std::string part; std::getline(parts, part, ',');) {
             size_t b = part.find_first_not_of(' ');
-            names.insert(part.substr(b, part.find(' ', b) - b));
+            if (b != std::string::npos && part[b] == '-')
+                names.insert(part.substr(b, part.find(' ', b) - b));
         }
     }
     return names;
@@ -126,7 +128,8 @@ double srgb(double linear) {
 TEST(CliHelp, EachCommandsHelpListsExactlyTheOptionsItsParserAccepts) {
     std::vector<std::string> cmds = commands();
     ASSERT_GE(cmds.size(), 10u);
-    for (const char* sub : {"farm submit", "farm submit-turntable"}) cmds.push_back(sub);
+    for (const char* sub : {"farm submit", "farm submit-turntable", "farm submit-still"})
+        cmds.push_back(sub);
     fs::path cwd = blanch::testing::scratch_dir("usability");
     for (const std::string& c : cmds) {
         CliResult listed = run_blanch_in(cwd, c + " --list-options");
