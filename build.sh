@@ -18,11 +18,13 @@ PACKAGES=(cmake ninja-build g++ pkg-config
   libembree-dev libopenimageio-dev libopenexr-dev libosd-dev libtinygltf-dev libtbb-dev
   libeigen3-dev nlohmann-json3-dev libgtest-dev libmujoco-dev libqhull-dev libdeflate-dev
   libcairo2-dev fonts-dejavu-core clang-format
-  slurm-wlm munge pybind11-dev python3-dev python3-numpy python3-pytest)
+  slurm-wlm munge ffmpeg pybind11-dev python3-dev python3-numpy python3-pytest)
 # pybind11-dev, python3-*: the Python module (python/, docs/python.md) and its pytest suite.
 # slurm-wlm and munge: the farm test (tests/farm/) starts a one-node Slurm cluster of its own
 # (docs/farm.md), with its own munge socket: without systemd (CI's containers) installing them
 # starts no daemon; under systemd Debian starts a munged of its own, which the test leaves alone.
+# ffmpeg: blanch trace and turntable encode trace.mp4 / turntable.mp4 with it when it is on PATH
+# (renders/frame_sequence.cpp); the farm test compares a farm's MP4 with a local run's.
 # Only for ./build.sh fuzz: clang with libFuzzer and its sanitizer runtimes.
 FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 

@@ -109,6 +109,9 @@ void write_exr(const std::string& path, const Image& img, const ImageWindow& win
         if (spec.channelnames[c] == "A") spec.alpha_channel = c;
     spec.attribute("compression", "zip");
     spec.attribute("oiio:ColorSpace", "Linear");
+    // No time of writing (OIIO fills capDate with it otherwise): the same film gives the same
+    // file, byte for byte, so frames rendered on a farm are the local run's files.
+    spec.attribute("DateTime", "");
     write_atomically(path, [&](const std::string& tmp) {
         write_with_oiio(path, tmp, spec, img.pixels.data(), OIIO::TypeDesc::FLOAT);
     });

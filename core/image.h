@@ -39,7 +39,8 @@ struct Image {
 /// (EXR, HDR, float TIFF) are taken as linear already. Throws InputError naming the file.
 Image read_image(const std::string& path, bool to_linear = true);
 
-/// Writes a float OpenEXR (32-bit, linear, ZIP), channel names from the image. Atomic.
+/// Writes a float OpenEXR (32-bit, linear, ZIP), channel names from the image, no time of
+/// writing in the header: the same image gives the same bytes. Atomic.
 void write_exr(const std::string& path, const Image& img);
 
 /// Where an image lies in a larger one: its top-left pixel and the larger one's size (an

@@ -241,6 +241,14 @@ void write_frame(const std::string& exr_path, const Image& film, const FrameSett
     }
 }
 
+// ffmpeg options that make the MP4 a function of the frames alone: x264 on one thread (its
+// frame threads, as many as the machine has cores by default, change the bitstream), the
+// colour conversion without CPU-specific rounding, and no version strings or metadata, so a
+// farm's gather and a local run with the same ffmpeg write the same bytes.
+const char* const kDeterministicEncode =
+    "-c:v libx264 -threads 1 -sws_flags +accurate_rnd+bitexact -flags:v +bitexact "
+    "-fflags +bitexact -map_metadata -1 ";
+
 std::string find_ffmpeg() {
     const char* path = std::getenv("PATH");
     std::stringstream ss(path ? path : "");
@@ -312,10 +320,11 @@ void write_video(int frame_count, int finished, const SequenceOptions& o, Sequen
     char fps[32];
     std::snprintf(fps, sizeof fps, "%.6g", o.fps);
     write_atomically(out, [&](const std::string& tmp) {
-        std::string cmd =
-            shell_quote(ffmpeg) + " -nostdin -y -loglevel error -framerate " + fps +
-            " -start_number 1 -i " + shell_quote((fs::path(o.dir) / "frame_%04d.png").string()) +
-            " -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' " + shell_quote(tmp);
+        std::string cmd = shell_quote(ffmpeg) + " -nostdin -y -loglevel error -framerate " + fps +
+                          " -start_number 1 -i " +
+                          shell_quote((fs::path(o.dir) / "frame_%04d.png").string()) +
+                          " -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' " +
+                          kDeterministicEncode + shell_quote(tmp);
         int rc = std::system(cmd.c_str());
         if (rc != 0) throw std::runtime_error("ffmpeg failed (" + cmd + ")");
     });

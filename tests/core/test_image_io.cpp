@@ -1,7 +1,11 @@
-// Image I/O: round trips through EXR and PNG, sRGB decoding, and atomic replacement.
+// Image I/O: round trips through EXR and PNG, sRGB decoding, EXRs without the time of writing,
+// and atomic replacement.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
 
 #include "core/atomic_file.h"
 #include "core/color.h"
@@ -28,6 +32,23 @@ TEST(ImageIO, ExrRoundTripIsExactWithNamedChannels) {
     ASSERT_EQ(back.channels, 4);
     EXPECT_EQ(back.channel_names[3], "depth.Z");
     for (size_t i = 0; i < img.pixels.size(); ++i) EXPECT_EQ(back.pixels[i], img.pixels[i]);
+}
+
+// OIIO writes the time of writing as capDate unless told otherwise; without it one image
+// gives one file, byte for byte (frames from a farm are the local run's files).
+TEST(ImageIO, ExrHeaderHasNoTimeOfWritingSoTheSameImageGivesTheSameBytes) {
+    Image img(4, 2, 3);
+    img.channel_names = {"R", "G", "B"};
+    for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = float(i);
+    auto bytes = [](const fs::path& p) {
+        std::ifstream f(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(f), {});
+    };
+    write_exr(scratch("a.exr").string(), img);
+    const std::string a = bytes(scratch("a.exr"));
+    EXPECT_FALSE(std::regex_search(a, std::regex(R"(\d{4}:\d\d:\d\d \d\d:\d\d:\d\d)")));
+    write_exr(scratch("b.exr").string(), img);
+    EXPECT_EQ(a, bytes(scratch("b.exr")));
 }
 
 TEST(ImageIO, PngIsSrgbEncodedAndDecodedBack) {

@@ -9,16 +9,17 @@
 # `fail MESSAGE` (print and exit non-zero) and calls cluster_stop from its EXIT trap.
 # Sets: CLUSTER_DIR, SLURM_CONF (exported), CLUSTER_CPUS.
 
-# Slurm and munge come from build.sh's package list; installed the same way when missing.
+# Slurm, munge and ffmpeg (the gather's MP4) come from build.sh's package list; installed the
+# same way when missing.
 cluster_install() {
   local src=$1
   if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null ||
-    ! command -v munged >/dev/null; then
+    ! command -v munged >/dev/null || ! command -v ffmpeg >/dev/null; then
     "$src/build.sh" setup
   fi
   local tool
-  for tool in slurmctld slurmd munged sbatch squeue scontrol scancel sinfo runuser; do
-    command -v "$tool" >/dev/null || fail "$tool is not installed (slurm-wlm, munge)"
+  for tool in slurmctld slurmd munged sbatch squeue scontrol scancel sinfo runuser ffmpeg ffprobe; do
+    command -v "$tool" >/dev/null || fail "$tool is not installed (slurm-wlm, munge, ffmpeg)"
   done
   [ -f /etc/munge/munge.key ] || fail "/etc/munge/munge.key is missing (installing munge makes it)"
 }

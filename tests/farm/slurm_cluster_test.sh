@@ -4,8 +4,8 @@
 # 127.0.0.1, SlurmUser root, proctrack/linuxproc, task/none, select/cons_tres, the CPUs that
 # `slurmd -C` reports), then checks, each against a local render of the same settings:
 #   1. `blanch farm submit` of a 6-frame trace in 3 tasks plus the gather: every frame's EXR
-#      (pixels, every layer), PNG and sidecar, the sheet, frames.csv and, when ffmpeg is on
-#      PATH, the MP4 (without ffmpeg neither run writes one, and the test checks that instead);
+#      (file bytes and pixels, every layer), PNG and sidecar, the sheet, frames.csv and the MP4
+#      (bytes; it must decode to 6 frames);
 #   2. a requeued task (`scontrol requeue` while it renders its second frame, as preemption
 #      does): no frame of the killed task is left half written, the rerun skips the finished
 #      frame and renders the rest, and the frames are the local run's;
@@ -64,6 +64,7 @@ same_frames() {
       [ -f "$dir/$stem.$ext" ] || fail "$dir/$stem.$ext is missing"
     done
     "$SAME" "$ref/$stem.exr" "$dir/$stem.exr" || fail "$dir/$stem.exr differs from the local render"
+    cmp "$ref/$stem.exr" "$dir/$stem.exr" || fail "$dir/$stem.exr: same pixels, other bytes"
     cmp "$ref/$stem.png" "$dir/$stem.png" || fail "$dir/$stem.png differs"
     cmp "$ref/$stem.json" "$dir/$stem.json" || fail "$dir/$stem.json differs"
   done
@@ -86,14 +87,13 @@ for f in sheet.png frames.csv; do
   cmp "$D/local/$f" "$D/farm/$f" || fail "$f differs from the local run's"
 done
 grep -q "6 of 6 frames finished" "$D"/farm/farm/logs/gather_*.log || fail "the gather did not run"
-if command -v ffmpeg >/dev/null; then
-  cmp "$D/local/trace.mp4" "$D/farm/trace.mp4" || fail "trace.mp4 differs from the local run's"
-else
-  # Without ffmpeg no MP4 is written; the gather says so.
-  [ ! -e "$D/farm/trace.mp4" ] || fail "an MP4 without ffmpeg?"
-  grep -q "ffmpeg is not on PATH" "$D"/farm/farm/logs/gather_*.log || fail "no note on the MP4"
-  echo "ffmpeg is not installed: no MP4 to compare (the gather notes it)"
-fi
+# The MP4: ffmpeg encodes deterministically (renders/frame_sequence.cpp: x264 on one thread,
+# bit-exact colour conversion, no version strings), so the gather's file is the local one's.
+[ -s "$D/farm/trace.mp4" ] || fail "the gather wrote no trace.mp4"
+cmp "$D/local/trace.mp4" "$D/farm/trace.mp4" || fail "trace.mp4 differs from the local run's"
+NF=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
+  -of csv=p=0 "$D/farm/trace.mp4")
+[ "$NF" = 6 ] || fail "trace.mp4 decodes to $NF frames, not 6"
 echo "1: trace farm ok ($((SECONDS - T0)) s with the local reference)"
 
 STEP="2: a task requeued in the middle of a frame"
@@ -158,6 +158,7 @@ STILL=(--res 64x48 --spp 8 --denoise)
 grep -q "4 tiles" "$D/submit4.txt" || fail "$(cat "$D/submit4.txt")"
 wait_jobs "$(job_ids "$D/submit4.txt")" 240
 "$SAME" "$D/still_local.exr" "$D/still/still.exr" || fail "the merged still differs from the whole render"
+cmp "$D/still_local.exr" "$D/still/still.exr" || fail "the merged still: same pixels, other bytes"
 cmp "$D/still_local.png" "$D/still/still.png" || fail "the merged still's preview differs"
 echo "4: tiled still ok ($((SECONDS - T0)) s)"
 echo "farm test passed"
