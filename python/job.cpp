@@ -107,6 +107,9 @@ void bind_job(py::module_& m) {
         .def_property_readonly(
             "seed", [](const Job& j) { return j.render.seed; }, "random seed")
         .def_property_readonly(
+            "denoise", [](const Job& j) { return j.render.denoise; },
+            "whether renders of the job are denoised (render.denoise)")
+        .def_property_readonly(
             "output", [](const Job& j) { return j.output; },
             "the job's \"output\" (empty if it names none)")
         .def_property_readonly(

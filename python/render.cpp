@@ -24,6 +24,12 @@ namespace blanch::python {
 namespace {
 
 // The film's channel named `name` (renders/render_image.h's channel list).
+bool has_channel(const Image& film, const std::string& name) {
+    for (const std::string& c : film.channel_names)
+        if (c == name) return true;
+    return false;
+}
+
 int film_channel(const Image& film, const std::string& name) {
     for (size_t c = 0; c < film.channel_names.size(); ++c)
         if (film.channel_names[c] == name) return int(c);
@@ -42,6 +48,7 @@ py::dict stats_dict(const RenderStats& s) {
     d["rounds"] = s.rounds;
     d["stopped_early"] = s.stopped_early;
     d["mean_spp"] = s.mean_spp();
+    d["denoise_seconds"] = s.denoise_seconds;
     return d;
 }
 
@@ -101,12 +108,15 @@ void bind_render(py::module_& m) {
                 d["finger"] = image_view(self, f, film_channel(f, "finger"), 1);
                 d["id"] = image_view(self, f, film_channel(f, "id"), 1);
                 d["samples"] = image_view(self, f, film_channel(f, "samples"), 1);
+                if (has_channel(f, "noisy.R"))
+                    d["noisy"] = image_view(self, f, film_channel(f, "noisy.R"), 3);
                 return d;
             },
             "dict of float32 views: alpha, depth (metres; 0 where nothing was hit), dq\n"
             "(hemoglobin quantity change), finger (stia finger index, -1 off the fingertips),\n"
             "id (0 background, 1 hand, 2 held object), samples (H, W); albedo, normal,\n"
-            "shader (the skin's Figure 10 albedo) (H, W, 3)")
+            "shader (the skin's Figure 10 albedo) (H, W, 3); denoised renders also noisy,\n"
+            "the raw beauty (H, W, 3)")
         .def_property_readonly(
             "film",
             [](py::object self) {
@@ -139,23 +149,32 @@ void bind_render(py::module_& m) {
     m.def(
         "render",
         [](const py::object& job, const py::object& spp, const py::object& resolution,
-           const py::object& seed, const py::object& mode, const py::object& forces, int threads,
-           const py::object& progress, bool quiet) {
+           const py::object& seed, const py::object& mode, const py::object& forces,
+           const py::object& denoise, int threads, const py::object& progress, bool quiet) {
             Job j = job_from(job);
             apply_overrides(j, spp, resolution, seed, mode, forces);
+            if (!denoise.is_none()) {
+                if (!py::isinstance<py::bool_>(denoise))
+                    throw py::type_error("denoise: expected True, False or None");
+                j.render.denoise = denoise.cast<bool>();
+            }
             return render_job(std::move(j), threads, progress, quiet);
         },
         py::arg("job") = py::none(), py::kw_only(), py::arg("spp") = py::none(),
         py::arg("resolution") = py::none(), py::arg("seed") = py::none(),
-        py::arg("mode") = py::none(), py::arg("forces") = py::none(), py::arg("threads") = 0,
-        py::arg("progress") = py::none(), py::arg("quiet") = true,
+        py::arg("mode") = py::none(), py::arg("forces") = py::none(),
+        py::arg("denoise") = py::none(), py::arg("threads") = 0, py::arg("progress") = py::none(),
+        py::arg("quiet") = true,
         "render(job=None, *, spp=None, resolution=None, seed=None, mode=None, forces=None,\n"
-        "       threads=0, progress=None, quiet=True) -> RenderResult\n\n"
+        "       denoise=None, threads=0, progress=None, quiet=True) -> RenderResult\n\n"
         "Renders a job (a Job, a path, a dict or None for the built-in default) with the\n"
         "path tracer, as `blanch render` does: the same pixels, bit for bit, for the same\n"
         "job and seed. Overrides: spp (samples per pixel), resolution=(width, height), seed,\n"
         "mode ('naive', 'shader' or 'subsurface' for every skin material),\n"
         "forces={'index': 8.0, ...} in newtons; threads=0 uses all cores.\n"
+        "denoise: True denoises the beauty as `blanch render --denoise` (NFOR; the raw\n"
+        "beauty stays as aovs['noisy'], the half buffers as even.*/odd.* channels), False\n"
+        "renders raw, None (the default) follows the job's render.denoise.\n"
         "progress: callable(done, total) in samples, called with the GIL at most 10 times a\n"
         "second; if it raises, the render stops and the exception propagates. Ctrl-C\n"
         "(KeyboardInterrupt) stops the render at the tiles in flight. quiet=False draws\n"

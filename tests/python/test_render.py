@@ -1,6 +1,7 @@
 """blanch.load_job, blanch.render and RenderResult: the same job checks and pixels as the
 blanch binary, numpy views of the film, the CLI's output rules, cancellation, the GIL."""
 
+import json
 import os
 import signal
 import threading
@@ -35,6 +36,39 @@ def test_render_is_bit_identical_to_the_cli(tmp_path, quick_job_path):
     other = blanch.render(quick_job_path, resolution=(20, 14), spp=4, seed=8,
                           forces={"index": 3.5}, mode="naive")
     assert not np.array_equal(other.beauty, r.beauty)
+
+
+def test_denoised_render_is_bit_identical_to_the_cli(tmp_path, quick_job_path):
+    exr = tmp_path / "cli.exr"
+    run_blanch("render", quick_job_path, "-q", "--res", "24x18", "--spp", "4", "--seed", "3",
+               "--denoise", "-o", exr)
+    r = blanch.render(quick_job_path, resolution=(24, 18), spp=4, seed=3, denoise=True)
+    pixels, names = blanch.read_image(exr, with_channels=True)
+    assert "noisy.R" in names and "even.R" in names
+    assert sorted(names) == sorted(r.channels)
+    film = r.film
+    for c, name in enumerate(r.channels):
+        assert np.array_equal(pixels[..., names.index(name)], film[..., c]), name
+    assert r.stats["denoise_seconds"] > 0
+    # The beauty is denoised: not the raw one, which is kept as aovs["noisy"] and is the
+    # raw render's beauty.
+    raw = blanch.render(quick_job_path, resolution=(24, 18), spp=4, seed=3, denoise=False)
+    assert "noisy" not in raw.aovs and "noisy.R" not in raw.channels
+    assert np.array_equal(r.aovs["noisy"], raw.beauty)
+    assert not np.array_equal(r.beauty, raw.beauty)
+
+
+def test_denoise_none_follows_the_job(quick_job_path):
+    doc = json.loads(quick_job_path.read_text())
+    doc.setdefault("render", {})["denoise"] = True
+    job = blanch.load_job(doc)
+    assert job.denoise and not blanch.load_job(quick_job_path).denoise
+    r = blanch.render(job, resolution=(12, 10), spp=2, seed=1)
+    assert "noisy" in r.aovs
+    assert "noisy" not in blanch.render(job, resolution=(12, 10), spp=2, seed=1,
+                                        denoise=False).aovs
+    with pytest.raises(TypeError):
+        blanch.render(job, resolution=(12, 10), spp=2, denoise="yes")
 
 
 def test_beauty_and_aovs_are_views_of_one_film(quick_job):
