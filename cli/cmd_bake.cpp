@@ -8,6 +8,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/data_dir.h"
+#include "cli/output_folder.h"
 #include "cli/render_setup.h"
 #include "core/error.h"
 #include "fitting/model.h"
@@ -60,6 +61,7 @@ int cmd_bake(const Args& args) {
     p.flag("-q,--quiet", "print nothing on success", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("bake", out);
+    const OutputFolder folder("bake", out, {"stia.exr"}, FolderUse::Replace, quiet);
     if (o.resolution < 8 || o.resolution > 16384) throw UsageError("--resolution must be 8..16384");
     if (!(feather > 0 && feather <= 0.5)) throw UsageError("--feather must be in (0, 0.5]");
     o.feather = float(feather);
@@ -77,7 +79,7 @@ int cmd_bake(const Args& args) {
     GltfAsset asset = load_scene_asset(job);
     BakedTextures baked = bake_fingertips(asset, model, o);
 
-    fs::create_directories(out);
+    folder.prepare();
     const fs::path dir(out);
     write_exr((dir / "stia.exr").string(), baked.stia);
     write_exr((dir / "base.exr").string(), baked.base);

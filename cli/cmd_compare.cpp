@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/output_folder.h"
 #include "cli/render_setup.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -81,9 +82,12 @@ int cmd_compare(const Args& args) {
              &forces_text);
     if (!p.parse(args)) return 0;
     check_folder_output("compare", dir);
+    const OutputFolder folder("compare", dir, {"compare.json", "sweep.json"}, FolderUse::Replace,
+                              o.quiet);
     std::vector<double> forces;
     if (!forces_text.empty()) forces = parse_force_list(forces_text);  // before any output
     Job job = load_job_with_overrides(o);
+    folder.prepare();
     RenderOptions ro = render_options(o);
     ro.label = "compare";
 

@@ -6,6 +6,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/output_folder.h"
 #include "core/error.h"
 #include "fitting/fit.h"
 #include "fitting/fit_sanity.h"
@@ -56,6 +57,7 @@ int cmd_fit(const Args& args) {
     o.register_examples = !no_register;
     o.compensate_exposure = !no_exposure;
     o.contact_state = !force_only;
+    const OutputFolder folder("fit", out, {"model.json"}, FolderUse::Replace, quiet);
 
     // Stages on stderr (stdout keeps the summary), each with the time since the start.
     auto stage = [&](const std::string& what) {
@@ -81,6 +83,9 @@ int cmd_fit(const Args& args) {
     if (strict && !sanity.passed()) throw InputError(dir, "fit rejected (--strict): " + reasons);
     stage("writing the model to " + out);
     fitting::save_model(fit.model, out);
+    // The model's own files were replaced atomically as a set; the rest of an earlier fit
+    // (its report, any other file) goes now.
+    folder.prepare({"model.json", "eigen.exr", "mask.exr", "base.exr"});
     const std::string report_dir = report.empty() ? out + "/report" : report;
     if (!no_report) {
         stage("writing the report to " + report_dir);

@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/output_folder.h"
 #include "cli/render_setup.h"
 #include "core/error.h"
 #include "fitting/synth.h"
@@ -43,6 +44,7 @@ int cmd_synth(const Args& args) {
     p.flag("-q,--quiet", "no progress on stderr", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("synth", o.out_dir);
+    const OutputFolder folder("synth", o.out_dir, {"truth.json"}, FolderUse::Replace, quiet);
     if (!vary.empty()) fitting::parse_synth_vary(vary, o);
     long long w = 0, h = 0;  // wide, so a huge size is refused rather than wrapped
     if (std::sscanf(size.c_str(), "%lldx%lld", &w, &h) != 2)
@@ -64,11 +66,13 @@ int cmd_synth(const Args& args) {
             std::fprintf(stderr, "blanch synth: example %d/%d (%s); elapsed %s%s\n", done + 1,
                          total, stem.c_str(), format_duration(s).c_str(), eta.c_str());
         };
+    folder.prepare();
     fitting::write_synthetic_set(o);
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet) std::fprintf(stderr, "blanch synth: done in %s\n", format_duration(s).c_str());
-    std::cout << "wrote " << o.count << " examples of subject " << o.subject << " (" << o.width
-              << "x" << o.height << ") to " << o.out_dir << "\n";
+    if (!quiet)
+        std::cout << "wrote " << o.count << " examples of subject " << o.subject << " (" << o.width
+                  << "x" << o.height << ") to " << o.out_dir << "\n";
     return 0;
 }
 

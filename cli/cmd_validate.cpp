@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/output_folder.h"
 #include "cli/render_setup.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -36,8 +37,12 @@ int cmd_validate(const Args& args) {
     p.option("--components", "M", "eigen textures, 1..4 (default 4)", &o.components);
     p.flag("--no-register", "do not align the examples", &no_register);
     p.flag("--no-exposure", "do not compensate exposure drift", &no_exposure);
+    bool quiet = false;
+    p.flag("-q,--quiet", "print nothing on success", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("validate", out_dir);
+    const OutputFolder folder("validate", out_dir, {"validation.json", "validation.png"},
+                              FolderUse::Replace, quiet);
     if (o.resolution < 8) throw UsageError("--resolution must be at least 8");
     if (o.components < 1 || o.components > fitting::kMaxComponents)
         throw UsageError("--components must be 1..4");
@@ -50,23 +55,25 @@ int cmd_validate(const Args& args) {
         sets.push_back(fitting::validate_set(ps, o));
     }
     auto pairs = fitting::compare_sets(sets);
-    std::cout << fitting::validation_table(sets, pairs);
-    std::filesystem::create_directories(out_dir);
+    if (!quiet) std::cout << fitting::validation_table(sets, pairs);
+    folder.prepare();
     const std::string plot = (std::filesystem::path(out_dir) / "validation.png").string();
     fitting::write_validation_plot(plot, sets);
     const std::string json = json_path.empty()
                                  ? (std::filesystem::path(out_dir) / "validation.json").string()
                                  : json_path;
     write_text_file(json, fitting::validation_json(sets, pairs));
-    std::cerr << "blanch validate: wrote " << plot << " (and .svg) and " << json << "\n";
+    if (!quiet)
+        std::cerr << "blanch validate: wrote " << plot << " (and .svg) and " << json << "\n";
     std::vector<PlotSpec> contact = fitting::contact_validation_panels(sets);
     if (!contact.empty()) {
         const std::string path =
             (std::filesystem::path(out_dir) / "validation_contact.png").string();
         write_figure(path, contact);
-        std::cerr << "blanch validate: wrote " << path
-                  << " (and .svg): the contact-state model against force alone, per contact "
-                     "dimension\n";
+        if (!quiet)
+            std::cerr << "blanch validate: wrote " << path
+                      << " (and .svg): the contact-state model against force alone, per contact "
+                         "dimension\n";
     }
     return 0;
 }

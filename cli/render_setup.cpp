@@ -70,10 +70,12 @@ void ImageOutputArgs::add_to(ArgParser& p, JobOverrides& o) {
 }
 
 void add_folder_output(ArgParser& p, std::string* dir, const std::string& what,
-                       const std::string& default_dir) {
+                       const std::string& default_dir, bool resumable) {
     p.option("-o,--output", "DIR",
-             "folder to write (created): " + what +
-                 (default_dir.empty() ? "" : "; default ./" + default_dir),
+             std::string(resumable ? "folder to write (created; an earlier run's is resumed)"
+                                   : "folder to write (created; an earlier output of this "
+                                     "command is replaced as a whole)") +
+                 ": " + what + (default_dir.empty() ? "" : "; default ./" + default_dir),
              dir);
     if (default_dir.empty()) p.require("-o");
 }

@@ -54,9 +54,10 @@ struct ImageOutputArgs {
     void add_to(ArgParser& p, JobOverrides& o);
 };
 
-/// -o DIR for commands that write a folder; required unless `default_dir` is given.
+/// -o DIR for commands that write a folder (cli/output_folder.h: replaced as a set, or resumed
+/// if `resumable`); required unless `default_dir` is given.
 void add_folder_output(ArgParser& p, std::string* dir, const std::string& what,
-                       const std::string& default_dir = "");
+                       const std::string& default_dir = "", bool resumable = false);
 /// Refuses a folder path that looks like an image file ("-o x.exr" for a command that writes
 /// a folder of frames). Throws UsageError.
 void check_folder_output(const std::string& command, const std::string& dir);

@@ -1,6 +1,7 @@
 // The options of `blanch trace` and `blanch turntable`; see sequence_args.h.
 #include "cli/sequence_args.h"
 
+#include "cli/output_folder.h"
 #include "core/error.h"
 #include "scenes/camera_preset.h"
 
@@ -8,14 +9,21 @@ namespace blanch::cli {
 
 namespace {
 constexpr unsigned kFarmDrops = JobOverrides::kThreads | JobOverrides::kQuiet;
+
+// What marks an earlier run of a sequence command in its folder: frames and their sidecars,
+// the lock, the sheet, the farm's scripts (written before any task runs) and `own`.
+std::vector<std::string> sequence_signatures(const std::string& own) {
+    return {"frame_*.json", "frame_*.exr", ".frames.lock", "sheet.png", "farm", own};
 }
+}  // namespace
 
 void TraceArgs::add_to(ArgParser& p, bool for_farm) {
     unsigned which = JobOverrides::kAll & ~JobOverrides::kForce;  // the log gives the forces
     o.add_to(p, for_farm ? which & ~kFarmDrops : which);
     add_folder_output(p, &o.output,
                       "frame_NNNN.exr + .png + .json (settings) per frame, forces.png, "
-                      "coefficients.png, frames.csv, sheet.png, trace.mp4");
+                      "coefficients.png, frames.csv, sheet.png, trace.mp4",
+                      "", true);
     p.option("--log", "LOG", "the force trace (.csv or .jsonl)", &t.log_path);
     p.require("--log");
     p.option("--fps", "FPS", "frames per second of the sequence (default 30)", &t.fps);
@@ -38,6 +46,7 @@ Job TraceArgs::resolve() {
         throw UsageError("--max-frames must be 1..2147483647");
     t.max_frames = long(max_frames);
     check_folder_output("trace", o.output);
+    OutputFolder("trace", o.output, sequence_signatures("frames.csv"), FolderUse::Resume, o.quiet);
     t.dir = o.output;
     o.output.clear();
     t.filter = !no_filter;
@@ -58,7 +67,8 @@ void TurntableArgs::add_to(ArgParser& p, bool for_farm) {
     o.add_to(p, for_farm ? JobOverrides::kAll & ~kFarmDrops : JobOverrides::kAll);
     add_folder_output(p, &o.output,
                       "frame_NNNN.exr + .png + .json (settings) per frame, sheet.png, "
-                      "turntable.mp4");
+                      "turntable.mp4",
+                      "", true);
     p.option("--count", "N", "frames in the full circle (default 36)", &t.count);
     if (!for_farm)
         p.option("--frames", "A-B", "render only frames A to B (inclusive, from 1)", &t.frames);
@@ -74,6 +84,8 @@ Job TurntableArgs::resolve() {
         throw UsageError("--lights must be orbit or fixed, not '" + lights + "'");
     t.lights_orbit = lights == "orbit";
     check_folder_output("turntable", o.output);
+    OutputFolder("turntable", o.output, sequence_signatures("turntable.mp4"), FolderUse::Resume,
+                 o.quiet);
     t.dir = o.output;
     o.output.clear();
     t.render.threads = o.threads;

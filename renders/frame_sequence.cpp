@@ -301,6 +301,31 @@ void write_sheet(const std::vector<SequenceFrame>& frames, const std::vector<int
     write_png(report.sheet_path, make_contact_sheet(tiles, columns, tile_width), false);
 }
 
+void remove_file(const fs::path& p, SequenceReport& report) {
+    std::error_code ec;
+    if (fs::remove(p, ec)) report.removed.push_back(p.filename().string());
+}
+
+// What an earlier run left that the current settings do not make: the frames past the end of
+// a shorter sequence (the MP4 would take them in), and a sheet without any finished frame.
+void remove_stale_outputs(int frame_count, bool no_frame_finished, const SequenceOptions& o,
+                          SequenceReport& report) {
+    FileLock lock(sequence_lock_path(o.dir));
+    std::error_code ec;
+    std::vector<fs::path> past_end;
+    for (const fs::directory_entry& e : fs::directory_iterator(o.dir, ec)) {
+        const std::string name = e.path().filename().string();
+        int number = 0;
+        char ext[8] = {};
+        if (std::sscanf(name.c_str(), "frame_%d.%7s", &number, ext) == 2 && number > frame_count &&
+            name == frame_stem(number) + "." + ext)
+            past_end.push_back(e.path());
+    }
+    std::sort(past_end.begin(), past_end.end());
+    for (const fs::path& p : past_end) remove_file(p, report);
+    if (no_frame_finished) remove_file(fs::path(o.dir) / "sheet.png", report);
+}
+
 void write_video(int frame_count, int finished, const SequenceOptions& o, SequenceReport& report) {
     if (finished < frame_count) {
         report.video_note = "no MP4 yet: " + std::to_string(frame_count - finished) + " of " +
@@ -341,6 +366,11 @@ std::string sequence_summary(const std::string& dir, int frame_count, const Sequ
       << frame_count << " frames finished in " << dir << "\n";
     if (!r.sheet_path.empty()) s << "  wrote " << r.sheet_path << "\n";
     if (!r.video_path.empty()) s << "  wrote " << r.video_path << "\n";
+    if (!r.removed.empty()) {
+        s << "  removed what the current settings do not make:";
+        for (const std::string& n : r.removed) s << " " << n;
+        s << "\n";
+    }
     return s.str();
 }
 
@@ -534,8 +564,10 @@ SequenceReport render_sequence(const Job& job, const GltfAsset& asset,
         if (o.range.contains(f.number) || why_render(job, frames, inputs, o, f.number).empty())
             done.push_back(f.number);
     report.finished = int(done.size());
+    remove_stale_outputs(int(frames.size()), done.empty(), o, report);
     write_sheet(frames, done, o, report);
     write_video(int(frames.size()), report.finished, o, report);
+    if (report.video_path.empty()) remove_file(fs::path(o.dir) / o.video_name, report);
     return report;
 }
 

@@ -15,7 +15,9 @@
 // re-skinned and re-refined only when a frame's pose (or held object) differs from the previous
 // frame's; a change of force alone swaps the materials, a change of camera only the camera. After
 // the range, a contact sheet of every finished frame, and an MP4 (ffmpeg, when on PATH) once all
-// frames of the sequence are finished.
+// frames of the sequence are finished. What the current settings do not make is removed: an
+// MP4 while any frame is unfinished (or rendered with other settings), frames numbered past the
+// sequence's end, a sheet when no frame is finished.
 #pragma once
 #include <functional>
 #include <iosfwd>
@@ -112,6 +114,10 @@ struct SequenceReport {
     int scene_builds = 0;                // full skin + refine + BVH builds
     std::string sheet_path, video_path;  // empty when not written
     std::string video_note;              // why there is no MP4, if there is none
+    // Files of an earlier run removed as stale (file names in the folder): frames past the
+    // sequence's end, the MP4 when not every frame is finished with the current settings,
+    // the sheet when none is.
+    std::vector<std::string> removed;
 };
 
 /// Renders the frames of `frames` (the whole sequence, numbers 1..N) that lie in the range

@@ -1,0 +1,102 @@
+// Folder outputs (cli/output_folder.h, renders/frame_sequence.h), through the binary from an
+// empty folder: a run into an earlier output of the same command replaces it as a set and
+// says so, a folder of anything else is refused and left as it was, and a sequence removes
+// the MP4, the sheet and the frames its current settings do not make.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/cli_run.h"
+#include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using blanch::testing::CliResult;
+using blanch::testing::run_blanch_in;
+
+size_t files_in(const fs::path& d) {
+    size_t n = 0;
+    for (const auto& e : fs::recursive_directory_iterator(d))
+        if (!e.is_directory()) ++n;
+    return n;
+}
+
+TEST(CliFolders, SynthOverAnEarlierSetReplacesItAsASetAndFitReadsIt) {
+    const fs::path d = blanch::testing::scratch_dir("folders_synth", true);
+    CliResult r = run_blanch_in(d, "synth -q -o cap --count 10 --size 48x48");
+    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_TRUE(fs::exists(d / "cap/ex09.png"));
+    r = run_blanch_in(d, "synth -o cap --count 3 --size 48x48");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("replacing cap (an earlier synth output"), std::string::npos) << r.err;
+    for (const char* stale : {"ex03.png", "ex09.png", "pressure/ex03.csv", "truth/dq_ex09.exr"})
+        EXPECT_FALSE(fs::exists(d / "cap" / stale)) << stale << " survived";
+    EXPECT_TRUE(fs::exists(d / "cap/ex02.png"));
+    // Three examples: 3 PNGs, 3 pressure grids, 3 dq EXRs and q0.exr, forces.csv, mask.png,
+    // truth.json.
+    EXPECT_EQ(files_in(d / "cap"), 13u);
+
+    r = run_blanch_in(d, "fit -q cap -o model --resolution 32 --no-report");
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = run_blanch_in(d, "fit cap -o model --resolution 32 --no-report");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("replacing model (an earlier fit output"), std::string::npos) << r.err;
+    r = run_blanch_in(d, "fit -q cap -o model --resolution 32 --no-report");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "") << "-q says nothing, not even that it replaces";
+}
+
+TEST(CliFolders, AFolderOfOtherFilesIsRefusedBeforeAnyWorkAndKept) {
+    const fs::path d = blanch::testing::scratch_dir("folders_refuse", true);
+    fs::create_directories(d / "mine");
+    std::ofstream(d / "mine/notes.txt") << "my notes\n";
+    const std::string log = blanch::testing::source_dir() + "/scenes/traces/grasp.jsonl";
+    for (const std::string& cmd : std::vector<std::string>{
+             "synth -o mine --count 2", "fit cap -o mine", "validate cap -o mine", "bake -o mine",
+             "compare --res 8x6 --spp 1 -o mine", "trace --log " + log + " -o mine",
+             "turntable --count 2 --res 8x6 --spp 1 -o mine"}) {
+        CliResult r = run_blanch_in(d, cmd);
+        EXPECT_EQ(r.code, 2) << cmd << ": " << r.err;
+        EXPECT_NE(r.err.find("-o mine: the folder holds files that are not an earlier"),
+                  std::string::npos)
+            << cmd << ": " << r.err;
+        EXPECT_EQ(files_in(d / "mine"), 1u) << cmd << " wrote into or emptied the folder";
+    }
+    EXPECT_TRUE(fs::exists(d / "mine/notes.txt"));
+}
+
+TEST(CliSequence, AStaleMp4AndFramesPastTheEndAreRemoved) {
+    const fs::path d = blanch::testing::scratch_dir("folders_sequence", true);
+    const std::string base = "turntable --res 8x6 -o seq ";
+    CliResult r = run_blanch_in(d, base + "--count 4 --spp 1");
+    ASSERT_EQ(r.code, 0) << r.err;
+    // An MP4 of the whole first run (written by ffmpeg if it is installed, else a stand-in).
+    if (!fs::exists(d / "seq/turntable.mp4")) std::ofstream(d / "seq/turntable.mp4") << "mp4";
+
+    // Frames 1-2 again with other settings: 3-4 are not finished with these, so the MP4 of the
+    // old settings goes; the sheet is of the two frames that match.
+    r = run_blanch_in(d, base + "--count 4 --spp 2 --frames 1-2");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(d / "seq/turntable.mp4"));
+    EXPECT_NE(r.err.find("removed what the current settings do not make: turntable.mp4"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::exists(d / "seq/sheet.png"));
+
+    // A shorter sequence: frames 3 and 4 are past its end (an MP4 would take them in).
+    r = run_blanch_in(d, base + "--count 2 --spp 2");
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* ext : {".exr", ".png", ".json"}) {
+        EXPECT_FALSE(fs::exists(d / ("seq/frame_0003" + std::string(ext)))) << ext;
+        EXPECT_FALSE(fs::exists(d / ("seq/frame_0004" + std::string(ext)))) << ext;
+        EXPECT_TRUE(fs::exists(d / ("seq/frame_0002" + std::string(ext)))) << ext;
+    }
+    EXPECT_NE(r.err.find("frame_0003.exr"), std::string::npos) << r.err;
+}
+
+}  // namespace
