@@ -130,8 +130,9 @@ TEST(Bxdf, PdfIntegratesToTheShareOfSamplesTheSamplerReturns) {
             double total = 0;
             for (double x : cells) total += x;
             EXPECT_LE(total, 1.002) << c.name << " cos θo " << wo.z;
-            if (std::holds_alternative<LambertBxDF>(c.bxdf))
+            if (std::holds_alternative<LambertBxDF>(c.bxdf)) {
                 EXPECT_NEAR(total, 1.0, 1e-4) << c.name;
+            }
             // What the pdf misses is exactly what the sampler loses (a coat sample reflected
             // below the horizon): ∫pdf = P(sample returns a direction), within 4 binomial
             // standard errors plus the cells' quadrature tolerance.
