@@ -241,6 +241,10 @@ void check_checkpoint_path(const std::string& path) {
         throw InputError(path, "cannot write the checkpoint here (not writable)");
 }
 
+double checkpoint_bytes(double pixels) {
+    return double(kPreambleBytes + kSizesBytes + 8) + pixels * double(kPixelBytes + 1);
+}
+
 void write_checkpoint(const std::string& path, const CheckpointKey& key, const RenderState& st) {
     const std::string text = key_text(key);
     const size_t n = st.sums.size();

@@ -75,8 +75,13 @@ CheckpointKey checkpoint_key(const Job& job, LightStrategy strategy);
 /// folder that exists (or can be created) and is writable. Throws InputError.
 void check_checkpoint_path(const std::string& path);
 
-/// Writes the state atomically (core/atomic_file.h).
+/// Writes the state atomically (core/atomic_file.h). The file is first built in memory:
+/// checkpoint_bytes(pixels) plus the key's text.
 void write_checkpoint(const std::string& path, const CheckpointKey& key, const RenderState& st);
+
+/// The bytes of a checkpoint of `pixels` pixels, without its key's text: every pixel's sums,
+/// its count and its active flag, and the state's fixed fields.
+double checkpoint_bytes(double pixels);
 
 /// Reads a checkpoint for a render with settings `rs` (and progressive rounds) and key
 /// `expected`. Throws InputError naming the file: not a checkpoint, truncated, corrupt

@@ -38,14 +38,15 @@ int film_channels(bool denoise) {
 }
 }  // namespace
 
-double render_memory_bytes(int width, int height, size_t triangles, bool denoise) {
+double render_memory_bytes(int width, int height, size_t triangles, bool denoise, bool checkpoint) {
     const double pixels = double(width) * double(height);
     const double film = pixels * film_channels(denoise) * sizeof(float);
-    const double sums = pixels * double(sizeof(PixelSums));
+    const double sums = pixels * double(sizeof(PixelSums) + 1 + 2 * sizeof(float));
     // The denoiser's planes: the halves' colours and features, their variances and filtered
     // copies, two bandwidths' fits per half and the regression's band sums.
     const double denoiser = denoise ? pixels * 120 * sizeof(float) : 0.0;
-    return 2 * film + sums + denoiser + 200.0 * double(triangles);
+    const double saved = checkpoint ? checkpoint_bytes(pixels) : 0.0;
+    return 2 * film + sums + denoiser + saved + 200.0 * double(triangles);
 }
 
 void check_render_memory(double needed, double available) {
@@ -477,7 +478,8 @@ RenderResult render_image(const Scene& scene, const RenderSettings& rs, const Re
     if (opt.crop.width() > 0 && (opt.resume || opt.on_checkpoint))
         throw std::invalid_argument("render_image: a crop cannot be checkpointed or resumed");
     check_render_memory(render_memory_bytes(w.width(), w.height(),
-                                            scene.geometry->mesh().triangle_count(), rs.denoise));
+                                            scene.geometry->mesh().triangle_count(), rs.denoise,
+                                            bool(opt.on_checkpoint)));
     const int threads = opt.threads > 0 ? opt.threads : int(tbb::info::default_concurrency());
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
     if (opt.resume) check_render_state(*opt.resume, rs);

@@ -12,14 +12,19 @@
 // says what the threshold T bounds:
 // - image (default): the image's RMS error relative to its mean brightness mu. Each pixel
 //   takes n_i ∝ sigma_i samples (Neyman allocation, the least summed squared error for the
-//   samples taken), sigma_i its per-sample noise averaged over 3x3 pixels, with the constant
+//   samples taken), sigma_i the per-sample noise of its 8 neighbours, with the constant
 //   that makes the expected error (T mu)^2 per pixel: a pixel stops once
 //   n_i >= sigma_i sum_j sigma_j / (N (T mu)^2). The metric of `bench/equal_error.py`.
-// - pixel: each pixel's own relative error, err = Σc |even − odd| / (2 max(Σc mean, floor)),
-//   floor = 10 % of mu, so black pixels do not soak up samples; a pixel stops when it and its
-//   8 neighbours are below T. Dark regions end as clean as bright ones, at more samples.
-// Decisions are made between rounds, from the pixels' own sums, so they too do not depend on
-// the thread count.
+// - pixel: the relative error err = Σc |even − odd| / (2 max(Σc mean, floor)), floor = 10 %
+//   of mu, so black pixels do not soak up samples; a pixel stops when its 8 neighbours are
+//   below T. Dark regions end as clean as bright ones, at more samples.
+// Both judge a pixel by its neighbours, not by its own samples, so that its sample count does
+// not follow its own samples (which keeps a rare hit at full weight and loses the pixels that
+// had none yet: a bias low), and both give every pixel a prior noise (the image's, times the
+// rule of succession's 1/(n + 2)), so that a pixel whose neighbourhood has shown nothing yet
+// still takes samples while the image does (renders/adaptive_stopping.h).
+// Decisions are made between rounds, from the pixels' sums, so they too do not depend on the
+// thread count.
 //
 // Checkpoints: every pixel's sums hold the whole packets it took, in sample order, and each
 // pass over a round starts every pixel at its own sample count; so a render stopped anywhere
@@ -109,9 +114,11 @@ struct RenderResult {
 
 /// Bytes a render of `width` x `height` over `triangles` needs at its peak: the film (18 float
 /// channels, 46 when denoising), a copy of it for writing, the per-pixel sums (33 floats), the
-/// denoiser's buffers (about 120 floats a pixel) and the BVH and mesh (about 200 bytes a
-/// triangle).
-double render_memory_bytes(int width, int height, size_t triangles, bool denoise = false);
+/// active mask and the adaptive sampler's two floats a pixel, the denoiser's buffers (about
+/// 120 floats a pixel), the checkpoint built in memory before it is written (`checkpoint`:
+/// checkpoint_bytes) and the BVH and mesh (about 200 bytes a triangle).
+double render_memory_bytes(int width, int height, size_t triangles, bool denoise = false,
+                           bool checkpoint = false);
 
 /// Throws InputError (no file: the job as a whole) when `needed` exceeds `available` bytes,
 /// with both figures, before anything is allocated. `available` < 0: MemAvailable from
