@@ -11,7 +11,7 @@
 namespace blanch {
 namespace {
 
-constexpr auto kRedrawInterval = std::chrono::milliseconds(100);
+constexpr double kRedrawInterval_s = 0.1;
 constexpr int kBarWidth = 30;
 
 // "1.23 M samples/s", "523 samples/s".
@@ -35,16 +35,23 @@ std::string format_seconds(double s) {
     return buf;
 }
 
+double steady_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
 }  // namespace
 
-Progress::Progress(std::string label, uint64_t total, std::string rate_unit, bool quiet)
+Progress::Progress(std::string label, uint64_t total, std::string rate_unit, bool quiet,
+                   Clock clock)
     : label_(std::move(label)),
       unit_(std::move(rate_unit)),
       total_(total),
       quiet_(quiet),
       tty_(isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()),
-      last_draw_(start_) {}
+      clock_(clock ? std::move(clock) : Clock(steady_seconds)),
+      start_s_(clock_()),
+      last_draw_s_(start_s_) {}
 
 Progress::~Progress() {
     finish();
@@ -56,9 +63,9 @@ void Progress::advance(uint64_t units, uint64_t count) {
     if (quiet_ || !tty_) return;
     std::unique_lock<std::mutex> lock(draw_mutex_, std::try_to_lock);
     if (!lock.owns_lock() || finished_) return;
-    auto now = std::chrono::steady_clock::now();
-    if (now - last_draw_ < kRedrawInterval) return;
-    last_draw_ = now;
+    const double now = clock_();
+    if (now - last_draw_s_ < kRedrawInterval_s) return;
+    last_draw_s_ = now;
     draw(false);
 }
 
@@ -70,7 +77,7 @@ void Progress::finish() {
 }
 
 double Progress::elapsed_s() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return clock_() - start_s_;
 }
 
 // Called with draw_mutex_ held.

@@ -4,6 +4,7 @@
 #pragma once
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -11,9 +12,13 @@ namespace blanch {
 
 class Progress {
   public:
+    /// Seconds on a monotonic clock.
+    using Clock = std::function<double()>;
     /// `total` units of work (e.g. tiles); `rate_unit` names what advance()'s `count` counts
-    /// (e.g. "samples"). quiet: print nothing at all.
-    Progress(std::string label, uint64_t total, std::string rate_unit, bool quiet);
+    /// (e.g. "samples"). quiet: print nothing at all. `clock`: the time the bar, its rate and
+    /// its redraw limit read (default: std::chrono::steady_clock), given by tests.
+    Progress(std::string label, uint64_t total, std::string rate_unit, bool quiet,
+             Clock clock = {});
     ~Progress();
     /// Marks `units` more of the total done, and `count` more of the rate unit.
     void advance(uint64_t units, uint64_t count);
@@ -27,9 +32,10 @@ class Progress {
     uint64_t total_;
     bool quiet_, tty_;
     std::atomic<uint64_t> done_{0}, count_{0};
-    std::chrono::steady_clock::time_point start_;
+    Clock clock_;
+    double start_s_;
     std::mutex draw_mutex_;
-    std::chrono::steady_clock::time_point last_draw_;
+    double last_draw_s_;
     bool finished_ = false;
 };
 

@@ -104,24 +104,26 @@ TEST(Progress, ConcurrentAdvanceIsCountedExactly) {
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// On a terminal (a pty), driven by a clock the test sets: 128 advances 1/256 s apart (half a
+// second, no sleeping). At most ten redraws a second means a redraw at the first advance
+// 0.1 s or more after the last one: at 26, 52, 78 and 104/256 s, four bars. The first bar's
+// figures follow from its time: 26 of 128 units at 0.1015625 s, ETA 0.4 s, 26 x 2e6 samples
+// in that time, 512 M samples/s.
 TEST(Progress, TerminalRedrawsOneLineAtMostTenTimesASecond) {
     int master = -1, slave = -1;
     ASSERT_EQ(openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
     std::fflush(stderr);
     int saved = dup(2);
     dup2(slave, 2);
-    const auto start = std::chrono::steady_clock::now();
+    double now_s = 1000;
     {
-        Progress p("bake", 100, "samples", false);
-        for (int i = 0; i < 100; ++i) {  // about 0.5 s
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        Progress p("bake", 128, "samples", false, [&now_s] { return now_s; });
+        for (int i = 1; i <= 128; ++i) {
+            now_s = 1000 + i / 256.0;
             p.advance(1, 2'000'000);
         }
         p.finish();
     }
-    // About 0.5 s, more on a loaded machine or under the sanitizers: the bound is the rate.
-    const double elapsed_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fflush(stderr);
     dup2(saved, 2);
     close(saved);
@@ -133,13 +135,13 @@ TEST(Progress, TerminalRedrawsOneLineAtMostTenTimesASecond) {
     close(master);
     size_t bars = 0;
     for (size_t at = 0; (at = out.find("\rbake [", at)) != std::string::npos; ++at) ++bars;
-    EXPECT_GE(bars, 2u) << out;
-    // <= 10 redraws/s, with the slack the original 0.5 s bound of 8 had
-    EXPECT_LE(bars, size_t(elapsed_s * 10) + 3) << out;
-    EXPECT_NE(out.find("%  elapsed "), std::string::npos) << out;
-    EXPECT_NE(out.find("  ETA "), std::string::npos) << out;
-    EXPECT_NE(out.find(" M samples/s"), std::string::npos) << out;
-    EXPECT_NE(out.find("bake: done in "), std::string::npos) << out;
+    EXPECT_EQ(bars, 4u) << out;
+    const size_t first = out.find("\rbake [");
+    ASSERT_NE(first, std::string::npos) << out;
+    const std::string bar = out.substr(first, out.find("\033[K", first) - first);
+    EXPECT_NE(bar.find("] 20%  elapsed 0.1s  ETA 0.4s  512.00 M samples/s"), std::string::npos)
+        << bar;
+    EXPECT_NE(out.find("bake: done in 0.5 s (512.00 M samples/s)"), std::string::npos) << out;
     // The bar is overwritten in place: only the summary ends a line.
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }

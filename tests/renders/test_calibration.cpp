@@ -77,7 +77,7 @@ TEST(Calibration, ShaderModeSlabReflectsTheApparentColourInAFurnace) {
         SlabRender r = render_slab(colour, SkinMode::Shader, SkinCalibration::Photo, 64);
         EXPECT_EQ(r.invalid, 0u);
         // View-dependent Fresnel moves the directional albedo a little off the bihemispherical
-        // one the calibration matches: the acceptance window, 0.95-1.03.
+        // one the calibration matches: within 3 % either way.
         for (int c = 0; c < 3; ++c) {
             EXPECT_GT(r.mean[c] / colour[c], 0.97f) << "channel " << c;
             EXPECT_LT(r.mean[c] / colour[c], 1.03f) << "channel " << c;
@@ -216,8 +216,9 @@ TEST(Calibration, DISABLED_ExactAndFastWalksAgreeOnAThickSlab) {
 // The acceptance measure on the default skin job: no lights, a uniform environment of
 // radiance 1, and the median over interior back-of-hand pixels (covered, all eight neighbours
 // covered, facing the camera) of beauty / the `shader` AOV (the model's apparent colour) must
-// lie in 0.95-1.03 per channel, in both modes. Before calibration it was
-// 0.76 / 0.67 / 0.65.
+// lie within 3 % of 1 per channel, in both modes: symmetric, so a calibration 5 % too dark
+// fails as a 5 % too bright one does (the acceptance window was 0.95-1.03). Before
+// calibration it was 0.76 / 0.67 / 0.65.
 namespace {
 
 Rgb furnace_median_ratio(const std::string& mode, int spp, const std::string& calibration) {
@@ -265,15 +266,15 @@ Rgb furnace_median_ratio(const std::string& mode, int spp, const std::string& ca
 
 }  // namespace
 
-TEST(Calibration, DefaultSkinJobFurnaceBeautyOverShaderAlbedoIsWithin095To103) {
+TEST(Calibration, DefaultSkinJobFurnaceBeautyOverShaderAlbedoIsWithinThreePercentOfOne) {
     Rgb shader = furnace_median_ratio("shader", 8, "photo");
     Rgb sss = furnace_median_ratio("subsurface", 32, "photo");
     std::printf("furnace median beauty/shader: shader %.3f %.3f %.3f, subsurface %.3f %.3f %.3f\n",
                 shader.x, shader.y, shader.z, sss.x, sss.y, sss.z);
     for (int c = 0; c < 3; ++c) {
-        EXPECT_GT(shader[c], 0.95f) << "shader channel " << c;
+        EXPECT_GT(shader[c], 0.97f) << "shader channel " << c;
         EXPECT_LT(shader[c], 1.03f) << "shader channel " << c;
-        EXPECT_GT(sss[c], 0.95f) << "subsurface channel " << c;
+        EXPECT_GT(sss[c], 0.97f) << "subsurface channel " << c;
     }
     // The window in every channel, the subsurface red included. Red (1 mm) crosses the
     // hand: uncalibrated for thickness, light entering the palm and the fingers' sides left
