@@ -70,7 +70,8 @@ bool parse_render_args(const Args& args, RenderArgs& a) {
              "different job or settings is refused (exit 2); FILE is removed when the render "
              "completes",
              &a.checkpoint);
-    p.option("--checkpoint-interval", "S", "seconds between checkpoints (default 60)",
+    p.option("--checkpoint-interval", "S",
+             "seconds between checkpoints (default 60; 0: after every camera packet, slow)",
              &a.checkpoint_interval_s);
     p.option("--tile", "K/N",
              "render only tile K of N (horizontal bands of whole rows, from 1) into OUT.exr, "
@@ -82,8 +83,11 @@ bool parse_render_args(const Args& args, RenderArgs& a) {
     if (!p.parse(args)) return false;
     if (!(a.time_limit_s >= 0 && a.time_limit_s <= 1e7))
         throw UsageError("--time-limit must be in [0, 1e7] seconds");
-    if (!(a.checkpoint_interval_s >= 0.1 && a.checkpoint_interval_s <= 1e7))
-        throw UsageError("--checkpoint-interval must be in [0.1, 1e7] seconds");
+    // 0: after every camera packet (each pass then writes the state: slow, for tests that need
+    // a checkpoint on disk before the render can have finished).
+    if (!(a.checkpoint_interval_s == 0 ||
+          (a.checkpoint_interval_s >= 0.1 && a.checkpoint_interval_s <= 1e7)))
+        throw UsageError("--checkpoint-interval must be 0 or in [0.1, 1e7] seconds");
     if (!a.tile.empty() && !a.crop.empty()) throw UsageError("give --tile or --crop, not both");
     if ((!a.tile.empty() || !a.crop.empty()) && (!a.checkpoint.empty() || a.time_limit_s > 0))
         throw UsageError(

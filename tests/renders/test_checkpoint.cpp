@@ -280,9 +280,12 @@ TEST(CheckpointCli, SigtermExits143AndTheSameCommandResumesToTheUninterruptedIma
     CliResult ref = run_blanch("render -q" + job + "-o " + (d / "ref.exr").string());
     ASSERT_EQ(ref.code, 0) << ref.err;
 
+    // Checkpoints after every camera packet: the first is on disk after the first packet, and
+    // the render cannot finish before it has written one per pass (thousands), so the signal
+    // sent once the file exists lands inside the render whatever the machine's speed or load.
     const std::string err = (d / "killed.txt").string();
     pid_t pid = start_blanch("render" + job + "--checkpoint " + ckpt +
-                             " --checkpoint-interval 0.2 -o " + out + " 2>" + err);
+                             " --checkpoint-interval 0 -o " + out + " 2>" + err);
     ASSERT_GT(pid, 0);
     const bool under_way = wait_for_file(ckpt);
     const int code = signal_and_wait(pid, SIGTERM);  // -1: killed, no handler ran
