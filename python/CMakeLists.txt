@@ -3,10 +3,10 @@
 # imports it from the build tree; `cmake --install` puts it in PREFIX/lib/python3.X/dist-packages
 # (where Debian's python3 looks for PREFIX /usr/local). Built against /usr/bin/python3 (Debian's)
 # unless Python_EXECUTABLE is given: a pyenv python3 first on PATH is another interpreter.
-# Optional: without pybind11 or the Python headers the rest still builds. Not in the sanitizer
-# and fuzz trees: an ASan-built extension cannot load into a python3 built without ASan (its
-# runtime must come first), and python3's own allocations would drown LeakSanitizer's report.
-if(CMAKE_BUILD_TYPE STREQUAL "Sanitize" OR CMAKE_BUILD_TYPE STREQUAL "Fuzz")
+# Optional: without pybind11 or the Python headers the rest still builds. In the sanitizer tree
+# the module is built with ASan + UBSan too; python3 is not, so its tests preload the sanitizer
+# runtimes (tests/CMakeLists.txt). Not in the fuzz tree (clang's libFuzzer runtime).
+if(CMAKE_BUILD_TYPE STREQUAL "Fuzz")
   return()
 endif()
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -29,6 +29,10 @@ set(BLANCH_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/blanch)
 file(GLOB PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(_blanch MODULE NO_EXTRAS ${PYTHON_SOURCES})
 target_link_libraries(_blanch PRIVATE blanch_renders)
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  # The sanitizer tree's linker flags are for executables; a module links the runtimes itself.
+  target_link_options(_blanch PRIVATE -fsanitize=address,undefined)
+endif()
 if(TARGET blanch_sim)
   target_link_libraries(_blanch PRIVATE blanch_sim)
   target_compile_definitions(_blanch PRIVATE BLANCH_HAVE_MUJOCO)

@@ -89,15 +89,36 @@ add_test(NAME include_layers
 
 # The Python module's pytest suite (tests/python/, docs/testing.md), one ctest per file, run by
 # the interpreter the module was built for against the build tree's package (label python).
-# Not in the sanitizer tree, which builds no module (python/CMakeLists.txt).
+# In the sanitizer tree python3 (not instrumented) gets the compiler's ASan and UBSan runtimes
+# preloaded, as an instrumented extension needs them loaded first; LeakSanitizer is off there
+# (it would report the interpreter's own allocations, which it keeps until exit), and the RSS
+# test is left out (ASan's quarantine holds freed memory by design).
 if(BLANCH_PYTHON)
+  set(PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BLANCH_BINARY=$<TARGET_FILE:blanch>;BLANCH_BUILD_DIR=${CMAKE_BINARY_DIR};BLANCH_SOURCE_DIR=${CMAKE_SOURCE_DIR};BLANCH_CMAKE=${CMAKE_COMMAND};PYTHONDONTWRITEBYTECODE=1")
+  set(PYTEST_ARGS -q -p no:cacheprovider)
+  if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+    set(preload "")
+    foreach(lib libasan.so libubsan.so)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${lib}
+        OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
+      if(NOT IS_ABSOLUTE "${path}" OR NOT EXISTS "${path}")
+        message(FATAL_ERROR "the sanitizer tree's Python tests need ${lib}; "
+                            "${CMAKE_CXX_COMPILER} -print-file-name=${lib} gave '${path}'")
+      endif()
+      get_filename_component(path "${path}" REALPATH)
+      string(APPEND preload "${path}:")
+    endforeach()
+    string(APPEND PYTHON_TEST_ENV ";LD_PRELOAD=${preload}"
+      ";ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=1")
+    list(APPEND PYTEST_ARGS -k "not test_no_memory_growth_over_50_renders")
+  endif()
   file(GLOB PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(t ${PYTHON_TESTS})
     get_filename_component(name ${t} NAME_WE)
     add_test(NAME python.${name}
-      COMMAND ${BLANCH_PYTHON} -m pytest -q -p no:cacheprovider ${t}
+      COMMAND ${BLANCH_PYTHON} -m pytest ${PYTEST_ARGS} ${t}
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 300
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BLANCH_BINARY=$<TARGET_FILE:blanch>;BLANCH_BUILD_DIR=${CMAKE_BINARY_DIR};BLANCH_SOURCE_DIR=${CMAKE_SOURCE_DIR};BLANCH_CMAKE=${CMAKE_COMMAND};PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "${PYTHON_TEST_ENV}")
   endforeach()
 endif()
