@@ -77,6 +77,10 @@ void TurntableArgs::add_to(ArgParser& p, bool for_farm) {
         p.flag("--dry-run", "print the frames and which are finished; render nothing", &t.dry_run);
     p.option("--lights", "MODE",
              "orbit (default): the lights travel with the camera; fixed: they stay put", &lights);
+    p.flag("--job-lights",
+           "light with the job's lights (and the glTF's) instead of the studio preset's key, "
+           "fill, rim and sweep backdrop",
+           &job_lights);
 }
 
 Job TurntableArgs::resolve() {
@@ -90,7 +94,9 @@ Job TurntableArgs::resolve() {
     o.output.clear();
     t.render.threads = o.threads;
     t.render.quiet = o.quiet;
-    return load_job_with_overrides(o);
+    Job job = load_job_with_overrides(o);
+    if (!job_lights) use_studio_lights(job);
+    return job;
 }
 
 }  // namespace blanch::cli

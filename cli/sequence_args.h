@@ -32,6 +32,7 @@ struct TurntableArgs {
     JobOverrides o;
     TurntableOptions t;
     std::string lights = "orbit";
+    bool job_lights = false;  // keep the job's lights instead of the studio preset
     void add_to(ArgParser& p, bool for_farm = false);
     Job resolve();
 };

@@ -107,6 +107,8 @@ FrameSettings frame_settings(const Job& job, const SequenceFrame& f, const Input
     if (job.camera_preset)
         hashed += std::string("\ncamera preset ") + camera_preset_name(*job.camera_preset) + " " +
                   std::to_string(job.camera_preset_fov_deg);
+    // So does the studio preset in place of the file's lights (`blanch turntable`'s default).
+    if (job.studio_lights) hashed += "\nlights studio";
     for (unsigned char c : hashed) {
         h ^= c;
         h *= 0x100000001b3ULL;

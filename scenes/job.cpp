@@ -70,7 +70,15 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         }
     }
     job.has_lights_key = top.has("lights");
-    for (const Params& lp : top.array("lights")) job.lights.push_back(create_light(lp));
+    if (job.has_lights_key && top.raw("lights").is_string()) {
+        const std::string preset = top.get_string("lights", "");
+        if (preset != "studio")
+            throw top.error("lights", "unknown light preset '" + preset +
+                                          "' (expected \"studio\" or an array of lights)");
+        job.studio_lights = true;
+    } else {
+        for (const Params& lp : top.array("lights")) job.lights.push_back(create_light(lp));
+    }
     if (top.has("environment")) job.lights.push_back(create_environment(top.child("environment")));
     if (top.has("materials")) job.materials = top.child("materials");
     if (top.has("object")) {
@@ -129,6 +137,15 @@ static Job load_job_file(const std::string& path) {
     std::string text = read_text_file(path);
     std::string base = std::filesystem::path(path).parent_path().string();
     return parse_job(text, path, base);
+}
+
+void use_studio_lights(Job& job) {
+    std::vector<std::shared_ptr<const Light>> kept;
+    for (const auto& l : job.lights)
+        if (l->is_infinite()) kept.push_back(l);
+    job.lights = std::move(kept);
+    job.has_lights_key = true;  // not the glTF file's lights either
+    job.studio_lights = true;
 }
 
 Job load_job(const std::string& path) {

@@ -56,9 +56,12 @@ struct Job {
     float camera_preset_fov_deg = 30.0f;
     std::vector<std::shared_ptr<const Light>> lights;  // includes the environment, if any
     bool has_lights_key = false;  // "lights" given; else the glTF file's punctual lights are used
+    // "lights": "studio": key, fill and rim lights and a sweep backdrop placed about the camera
+    // at scene build (scenes/studio_preset.h), in place of a list of lights.
+    bool studio_lights = false;
     std::optional<Params> materials;  // material name -> params; created with the scene
     // "object": {"material": {...}}: the surface of the held object a trace carries (any
-    // material of the registry; default kDefaultObjectMaterial, a wooden diffuse).
+    // material of the registry; default kDefaultObjectMaterial, a blue matte plastic).
     std::optional<Params> object_material;
     RenderSettings render;
     std::string output;       // "output": image path relative to the working directory; "": derived
@@ -82,6 +85,10 @@ void apply_force_override(Job& job, const std::string& spec);
 /// The contact state of `finger` (0 thumb .. 4 pinky) becomes `force_n` newtons alone, as
 /// {"force_n": force_n} in the job would make it. The caller checks the force is finite, >= 0.
 void set_finger_force(Job& job, size_t finger, double force_n);
+
+/// Switches a job to the studio preset: its lights go (the environment stays), and the preset's
+/// key, fill, rim and backdrop come at scene build.
+void use_studio_lights(Job& job);
 
 /// Parses a job file. Throws InputError (file, line, key) for bad input.
 Job load_job(const std::string& path);

@@ -3,10 +3,12 @@
 
 #include <set>
 
+#include "bsdf/diffuse_material.h"
 #include "core/environment_light.h"
 #include "core/point_light.h"
 #include "geometry/subdivision.h"
 #include "scenes/material_registry.h"
+#include "scenes/studio_preset.h"
 
 namespace blanch {
 
@@ -63,13 +65,36 @@ std::vector<std::unique_ptr<Material>> create_scene_materials(const Job& job,
         if (job.object_material) {
             out.push_back(create_material(*job.object_material, ctx));
         } else {
-            nlohmann::json wood = nlohmann::json::parse(kDefaultObjectMaterial);
+            nlohmann::json plastic = nlohmann::json::parse(kDefaultObjectMaterial);
             auto src = std::make_shared<JsonSource>(
-                JsonSource{"<built-in object material>", wood.dump(), ""});
-            out.push_back(create_material(Params(&wood, src, "object.material"), ctx));
+                JsonSource{"<built-in object material>", plastic.dump(), ""});
+            out.push_back(create_material(Params(&plastic, src, "object.material"), ctx));
         }
     }
+    if (job.studio_lights)
+        out.push_back(std::make_unique<DiffuseMaterial>(Rgb(kStudioBackdropAlbedo)));
     return out;
+}
+
+// The walk's thin-part calibration needs the slab thickness of every triangle.
+static bool has_subsurface(const Scene& scene) {
+    for (const auto& m : scene.materials)
+        if (m && m->has_subsurface()) return true;
+    return false;
+}
+
+// The studio preset's backdrop joins the subject's triangles (the BVH is built again with it:
+// where it goes depends on the camera, which may depend on the subject's bounds); returns the
+// preset's lights. Its material is the last one (create_scene_materials).
+static std::vector<std::shared_ptr<const Light>> add_studio_backdrop(Scene& scene,
+                                                                     TriangleMesh subject,
+                                                                     const CameraParams& cp) {
+    scene.backdrop_material = int(scene.materials.size()) - 1;
+    StudioRig rig = studio_rig(cp, subject.positions, scene.backdrop_material);
+    append_mesh(subject, rig.backdrop);
+    scene.geometry = std::make_unique<EmbreeScene>(std::move(subject));
+    if (has_subsurface(scene)) scene.geometry->compute_slab_thickness();
+    return rig.lights;
 }
 
 static CameraParams auto_camera(Vec3 center, float radius) {
@@ -96,13 +121,11 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
         scene.object_material = default_material + 1;
         append_mesh(mesh, object_mesh(*object, scene.object_material));
     }
+    std::optional<TriangleMesh> subject;  // for the studio backdrop, placed once the camera is
+    if (job.studio_lights) subject = mesh;
     scene.geometry = std::make_unique<EmbreeScene>(std::move(mesh));
     scene.materials = create_scene_materials(job, asset, object.has_value());
-    for (const auto& m : scene.materials)
-        if (m && m->has_subsurface()) {
-            scene.geometry->compute_slab_thickness();  // the walk's thin-part calibration
-            break;
-        }
+    if (!subject && has_subsurface(scene)) scene.geometry->compute_slab_thickness();
 
     Vec3 lo = scene.geometry->bounds_min(), hi = scene.geometry->bounds_max();
     scene.center = (lo + hi) * 0.5f;
@@ -126,6 +149,8 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
         cp = auto_camera(scene.center, scene.radius);
     }
     scene.camera = Camera(cp, rs.width, rs.height);
+    std::vector<std::shared_ptr<const Light>> studio_lights;
+    if (subject) studio_lights = add_studio_backdrop(scene, std::move(*subject), cp);
 
     scene.lights = job.lights;
     if (!job.has_lights_key) {
@@ -141,6 +166,7 @@ Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
                 scene.lights.push_back(std::make_shared<PointLight>(gl.position, c));
         }
     }
+    scene.lights.insert(scene.lights.end(), studio_lights.begin(), studio_lights.end());
     if (scene.lights.empty()) scene.lights.push_back(std::make_shared<EnvironmentLight>(Rgb(1.0f)));
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         if (scene.lights[i]->is_infinite()) {
