@@ -3,7 +3,9 @@
 # default job rendered and written as EXR + PNG by `blanch render` and by
 # `python3 -c "import blanch; blanch.render().write(...)"`, alternating, N times each, in one
 # run; wall time of each whole process (start-up, import, scene build, render, write) and the
-# render loop's own time (the CLI's "S s" line, RenderResult.stats["seconds"]).
+# render loop's own time (the CLI's "S s" line, RenderResult.stats["seconds"]), and each
+# process's CPU time (user + system, from wait4), which a loaded machine stretches far less
+# than wall time.
 # Usage, from the repository root after ./build.sh build:
 #   /usr/bin/python3 bench/python_overhead.py [N] [extra blanch render args...]
 import os, re, statistics, subprocess, sys, tempfile, time
@@ -29,20 +31,30 @@ code = ("import blanch, sys; r = blanch.render(**%r); r.write(sys.argv[1]); "
         "print('render', r.stats['seconds'])" % kwargs_of(extra))
 walls = {"cli": [], "python": []}
 loops = {"cli": [], "python": []}
+cpus = {"cli": [], "python": []}
 for i in range(n):
     for kind in ("cli", "python"):
         out = os.path.join(tmp, f"{kind}.exr")
         cmd = ([blanch, "render", "-o", out, *extra] if kind == "cli" else
                [sys.executable, "-c", code, out])
         t0 = time.perf_counter()
-        p = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
-        walls[kind].append(time.perf_counter() - t0)
+        with open(os.path.join(tmp, "out"), "w+") as so, open(os.path.join(tmp, "err"), "w+") as se:
+            child = subprocess.Popen(cmd, env=env, stdout=so, stderr=se, text=True)
+            _, status, usage = os.wait4(child.pid, 0)
+            child.returncode = os.waitstatus_to_exitcode(status)
+            walls[kind].append(time.perf_counter() - t0)
+            so.seek(0)
+            se.seek(0)
+            p = subprocess.CompletedProcess(cmd, child.returncode, so.read(), se.read())
+        if p.returncode != 0:
+            raise SystemExit(f"python_overhead.py: {cmd} exited {p.returncode}:\n{p.stderr}")
+        cpus[kind].append(usage.ru_utime + usage.ru_stime)
         if kind == "cli":
             loops[kind].append(float(re.search(r"threads, ([0-9.]+) s", p.stderr).group(1)))
         else:
             loops[kind].append(float(p.stdout.split()[-1]))
         print(f"run {i + 1} {kind:6s} wall {walls[kind][-1]:7.2f} s, render loop "
-              f"{loops[kind][-1]:7.2f} s", flush=True)
-for name, d in (("wall", walls), ("render loop", loops)):
+              f"{loops[kind][-1]:7.2f} s, process CPU {cpus[kind][-1]:7.2f} s", flush=True)
+for name, d in (("wall", walls), ("render loop", loops), ("process CPU", cpus)):
     c, p = statistics.median(d["cli"]), statistics.median(d["python"])
     print(f"median {name}: cli {c:.2f} s, python {p:.2f} s, python/cli {p / c:.4f}")
