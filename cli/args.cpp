@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli/suggest.h"
 #include "core/error.h"
+#include "core/suggest.h"
 
 namespace blanch::cli {
 

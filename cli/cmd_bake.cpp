@@ -56,13 +56,14 @@ int cmd_bake(const Args& args) {
              "fingertip model folder (blanch fit); default: the job's skin "
              "material's, else the data folder's models/default",
              &model_dir);
-    p.option("--resolution", "N", "texture size N x N (default 1024)", &o.resolution);
+    p.option("--res,--resolution", "N",
+             "texture size N x N (default 1024; --resolution: the old name)", &o.resolution);
     p.option("--feather", "W", "alpha feather width in st units (default 0.2)", &feather);
     p.flag("-q,--quiet", "print nothing on success", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("bake", out);
     const OutputFolder folder("bake", out, {"stia.exr"}, FolderUse::Replace, quiet);
-    if (o.resolution < 8 || o.resolution > 16384) throw UsageError("--resolution must be 8..16384");
+    if (o.resolution < 8 || o.resolution > 16384) throw UsageError("--res must be 8..16384");
     if (!(feather > 0 && feather <= 0.5)) throw UsageError("--feather must be in (0, 0.5]");
     o.feather = float(feather);
 

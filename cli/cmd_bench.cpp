@@ -66,6 +66,8 @@ int cmd_bench(const Args& args) {
                   render_cpu_rate / raw.single_mrays_cpu_s, render_rate / raw.packet16_mrays_s,
                   render_cpu_rate / raw.packet16_mrays_cpu_s);
     std::cout << buf;
+    if (!o.quiet)
+        for (const std::string& f : rendered.written) std::cerr << "  wrote " << f << "\n";
     WalkRates walks = measure_walks(scene, uint64_t(walks_k) * 1000ull, r.stats.threads);
     if (walks.walks > 0) {
         std::snprintf(buf, sizeof buf,
@@ -99,6 +101,7 @@ int cmd_bench(const Args& args) {
                       (unsigned long long)walks.walks, walks.flights_per_walk(),
                       walks.mflights_cpu_s());
         write_text_file(json_out, buf);
+        if (!o.quiet) std::cerr << "  wrote " << json_out << "\n";
     }
     return 0;
 }

@@ -30,7 +30,8 @@ int cmd_fit(const Args& args) {
              "and its report/",
              &out);
     p.require("-o");
-    p.option("--resolution", "R", "longest side of the analysis images (default 256)",
+    p.option("--res,--resolution", "R",
+             "longest side of the analysis images (default 256; --resolution: the old name)",
              &o.resolution);
     p.option("--components", "M", "eigen textures to keep, 1..4 (default 4)", &o.components);
     p.option("--forces-from", "SRC", "auto | csv | pressure (default auto: forces.csv if present)",
@@ -45,7 +46,7 @@ int cmd_fit(const Args& args) {
     p.flag("--force-only",
            "the paper's spline over force alone, even when the set has contact state", &force_only);
     if (!p.parse(args)) return 0;
-    if (o.resolution < 8) throw UsageError("--resolution must be at least 8");
+    if (o.resolution < 8) throw UsageError("--res must be at least 8");
     if (o.components < 1 || o.components > fitting::kMaxComponents)
         throw UsageError("--components must be 1..4");
     if (forces_from == "csv")

@@ -56,8 +56,10 @@ int cmd_info(const Args& args) {
         "camera: from [%.4f, %.4f, %.4f] at [%.4f, %.4f, %.4f] up [%.4f, %.4f, %.4f] fov %.2f "
         "deg\n",
         c.from.x, c.from.y, c.from.z, c.at.x, c.at.y, c.at.z, c.up.x, c.up.y, c.up.z, c.fov_deg);
-    std::printf("lights: %zu (environment %s)\n", scene.lights.size(),
-                scene.environment_index >= 0 ? "yes" : "no");
+    // The environment is one of the scene's lights for sampling, not a light the job places.
+    const bool environment = scene.environment_index >= 0;
+    std::printf("lights: %zu%s\n", scene.lights.size() - (environment ? 1 : 0),
+                environment ? ", and an environment" : " (no environment)");
     return 0;
 }
 

@@ -32,7 +32,8 @@ int cmd_validate(const Args& args) {
                       "validation.png, validation.svg, validation.json (and "
                       "validation_contact.png with contact state)",
                       "validation");
-    p.option("--resolution", "R", "longest side of the analysis images (default 256)",
+    p.option("--res,--resolution", "R",
+             "longest side of the analysis images (default 256; --resolution: the old name)",
              &o.resolution);
     p.option("--components", "M", "eigen textures, 1..4 (default 4)", &o.components);
     p.flag("--no-register", "do not align the examples", &no_register);
@@ -43,7 +44,7 @@ int cmd_validate(const Args& args) {
     check_folder_output("validate", out_dir);
     const OutputFolder folder("validate", out_dir, {"validation.json", "validation.png"},
                               FolderUse::Replace, quiet);
-    if (o.resolution < 8) throw UsageError("--resolution must be at least 8");
+    if (o.resolution < 8) throw UsageError("--res must be at least 8");
     if (o.components < 1 || o.components > fitting::kMaxComponents)
         throw UsageError("--components must be 1..4");
     o.register_examples = !no_register;

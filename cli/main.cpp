@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/suggest.h"
 #include "cli/version.h"
 #include "core/error.h"
+#include "core/suggest.h"
 
 namespace {
 
@@ -51,7 +51,8 @@ void print_help() {
         std::string n = c.name;
         std::cout << "  " << n << std::string(12 - n.size(), ' ') << c.summary << "\n";
     }
-    std::cout << "\nRun 'blanch <command> --help' for a command's options, 'blanch --version' "
+    std::cout << "\nRun 'blanch <command> --help' (or 'blanch help <command>') for a command's "
+                 "options, 'blanch --version' "
                  "for the version.\n"
                  "Data (hand, model, sample jobs, traces, scenarios): share/blanch beside the "
                  "binary,\nor $BLANCH_DATA. Exit codes: 0 success, 2 usage error or bad input, "
@@ -61,17 +62,20 @@ void print_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    const bool help_of_command = argc >= 3 && std::string(argv[1]) == "help";
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
-        std::string(argv[1]) == "help") {
+        (std::string(argv[1]) == "help" && !help_of_command)) {
         print_help();
         return argc < 2 ? 2 : 0;
     }
-    std::string name = argv[1];
+    // `blanch help CMD` is `blanch CMD --help`.
+    std::string name = argv[help_of_command ? 2 : 1];
     if (name == "--version" || name == "version") {
         std::cout << blanch::cli::version_text() << "\n";
         return 0;
     }
-    blanch::cli::Args args(argv + 2, argv + argc);
+    blanch::cli::Args args =
+        help_of_command ? blanch::cli::Args{"--help"} : blanch::cli::Args(argv + 2, argv + argc);
     for (const auto& c : kCommands) {
         if (name != c.name) continue;
         try {
@@ -96,6 +100,6 @@ int main(int argc, char** argv) {
     std::vector<std::string> names = {"--help", "--version"};
     for (const auto& c : kCommands) names.push_back(c.name);
     std::cerr << "blanch: error: unknown command '" << name << "'"
-              << blanch::cli::did_you_mean(name, names) << " (see blanch --help)\n";
+              << blanch::did_you_mean(name, names) << " (see blanch --help)\n";
     return 2;
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/json_text.h"
+#include "core/suggest.h"
 #include "scenes/json_key_lines.h"
 
 namespace blanch {
@@ -50,7 +51,8 @@ Params::Params(const nlohmann::json* obj, std::shared_ptr<const JsonSource> src,
     : obj_(obj),
       src_(std::move(src)),
       where_(std::move(where)),
-      used_(std::make_shared<std::set<std::string>>()) {
+      used_(std::make_shared<std::set<std::string>>()),
+      asked_(std::make_shared<std::set<std::string>>()) {
     if (!obj_->is_object())
         throw InputError(src_->path, src_->line_of(where_), where_ + ": expected a JSON object");
 }
@@ -61,6 +63,7 @@ InputError Params::error(const std::string& key, const std::string& what) const 
 }
 
 bool Params::has(const std::string& key) const {
+    asked_->insert(key);
     return obj_->contains(key);
 }
 
@@ -184,7 +187,9 @@ void Params::check_unused() const {
         if (!used_->count(it.key()))
             throw InputError(
                 src_->path, src_->line_of(key_path(where_, it.key())),
-                "unknown key '" + it.key() + "' in " + (where_.empty() ? "the job" : where_));
+                "unknown key '" + it.key() + "' in " + (where_.empty() ? "the job" : where_) +
+                    did_you_mean(it.key(),
+                                 std::vector<std::string>(asked_->begin(), asked_->end())));
 }
 
 }  // namespace blanch

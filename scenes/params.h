@@ -51,7 +51,8 @@ class Params {
     void mark_used(const std::string& key) const { used_->insert(key); }
     const nlohmann::json& raw(const std::string& key) const;
 
-    /// Throws InputError for the first key not read: "unknown key 'k' in <where>".
+    /// Throws InputError for the first key not read: "unknown key 'k' in <where>", with the
+    /// nearest key the reader asked for if it is a plausible typo ("did you mean 'spp'?").
     void check_unused() const;
     /// An InputError about `key`, at its line in the file.
     InputError error(const std::string& key, const std::string& what) const;
@@ -64,6 +65,8 @@ class Params {
     std::shared_ptr<const JsonSource> src_;
     std::string where_;
     std::shared_ptr<std::set<std::string>> used_;
+    // Every key the reader asked for, present or not: the candidates of "did you mean".
+    std::shared_ptr<std::set<std::string>> asked_;
 };
 
 }  // namespace blanch

@@ -1,10 +1,10 @@
 // "Did you mean": the closest of a set of known words (commands, option names) to a mistyped
-// one by edit distance, for error messages.
+// one by edit distance, for error messages (command and option names, job keys).
 #pragma once
 #include <string>
 #include <vector>
 
-namespace blanch::cli {
+namespace blanch {
 
 /// Levenshtein distance (insertions, deletions, substitutions of single characters).
 size_t edit_distance(const std::string& a, const std::string& b);
@@ -16,4 +16,4 @@ std::string closest_match(const std::string& word, const std::vector<std::string
 /// " (did you mean 'X'?)" for closest_match, or "".
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
-}  // namespace blanch::cli
+}  // namespace blanch

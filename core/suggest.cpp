@@ -1,9 +1,9 @@
 // Edit distance and "did you mean" suggestions; see suggest.h.
-#include "cli/suggest.h"
+#include "core/suggest.h"
 
 #include <algorithm>
 
-namespace blanch::cli {
+namespace blanch {
 
 size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<size_t> row(b.size() + 1);
@@ -38,4 +38,4 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
     return m.empty() ? "" : " (did you mean '" + m + "'?)";
 }
 
-}  // namespace blanch::cli
+}  // namespace blanch

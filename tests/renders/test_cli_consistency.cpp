@@ -1,0 +1,93 @@
+// One behaviour per concept across the commands, through the binary from an empty folder:
+// `--res` on every command with a resolution (the old `--resolution` kept), `blanch help CMD`,
+// `-q` quiet, every written file reported, `info` counting the job's lights (not the
+// environment), and "did you mean" for a mistyped job key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "support/cli_run.h"
+#include "support/scratch_dir.h"
+#include "support/test_paths.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using blanch::testing::CliResult;
+using blanch::testing::run_blanch_in;
+using blanch::testing::source_dir;
+
+TEST(CliConsistency, HelpCmdIsTheCommandsHelp) {
+    const fs::path d = blanch::testing::scratch_dir("consistency_help", true);
+    for (const char* cmd : {"fit", "render", "trace"}) {
+        CliResult a = run_blanch_in(d, std::string("help ") + cmd);
+        CliResult b = run_blanch_in(d, std::string(cmd) + " --help");
+        EXPECT_EQ(a.code, 0) << cmd << ": " << a.err;
+        EXPECT_EQ(a.out.rfind(std::string("usage: blanch ") + cmd, 0), 0u) << a.out;
+        EXPECT_EQ(a.out, b.out) << cmd;
+    }
+    CliResult r = run_blanch_in(d, "help fitt");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("did you mean 'fit'?"), std::string::npos) << r.err;
+}
+
+TEST(CliConsistency, ResIsTheResolutionOptionEverywhereAndResolutionStillWorks) {
+    const fs::path d = blanch::testing::scratch_dir("consistency_res", true);
+    for (const char* cmd : {"fit", "validate", "bake"}) {
+        CliResult help = run_blanch_in(d, std::string(cmd) + " --help");
+        EXPECT_NE(help.out.find("--res, --resolution"), std::string::npos) << cmd << help.out;
+        for (const char* name : {"--res", "--resolution"}) {
+            CliResult r = run_blanch_in(d, std::string(cmd) + " " + name + " 4 x -o out");
+            EXPECT_EQ(r.code, 2) << cmd << " " << name;
+            EXPECT_NE(r.err.find("--res must be"), std::string::npos) << cmd << ": " << r.err;
+        }
+    }
+}
+
+TEST(CliConsistency, QuietIsQuietAndBenchSaysWhatItWrote) {
+    const fs::path d = blanch::testing::scratch_dir("consistency_quiet", true);
+    CliResult r = run_blanch_in(d, "synth -q -o cap --count 4 --size 32x32");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out + r.err, "") << "synth -q printed";
+    r = run_blanch_in(d, "validate -q cap -o val --res 16");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out + r.err, "") << "validate -q printed";
+    EXPECT_TRUE(fs::exists(d / "val/validation.json"));
+
+    r = run_blanch_in(d, "bench --res 8x6 --spp 1 --raw-mrays 1 --walks 0 -o b.exr --json b.json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* f : {"b.exr", "b.png", "b.json"}) {
+        EXPECT_TRUE(fs::exists(d / f)) << f;
+        EXPECT_NE(r.err.find(std::string("wrote ") + f), std::string::npos) << f << ": " << r.err;
+    }
+}
+
+TEST(CliConsistency, InfoCountsTheJobsLightsNotTheEnvironment) {
+    const fs::path d = blanch::testing::scratch_dir("consistency_info", true);
+    // diffuse.json: one rect light and a constant environment.
+    CliResult r = run_blanch_in(d, "info " + source_dir() + "/scenes/jobs/diffuse.json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("lights: 1, and an environment\n"), std::string::npos) << r.out;
+}
+
+TEST(CliConsistency, AMistypedJobKeySaysWhichKeyWasMeant) {
+    const fs::path d = blanch::testing::scratch_dir("consistency_job_key", true);
+    std::ofstream(d / "job.json") << "{\"scene\": \"" << source_dir()
+                                  << "/scenes/assets/hand/right.glb\",\n"
+                                     " \"render\": {\"width\": 8, \"height\": 6, \"sp\": 1}}\n";
+    CliResult r = run_blanch_in(d, "render job.json -o x.exr");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("job.json:2: unknown key 'sp'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(did you mean 'spp'?)"), std::string::npos) << r.err;
+    std::ofstream(d / "job.json") << "{\"scene\": \"" << source_dir()
+                                  << "/scenes/assets/hand/right.glb\", \"camra\": {}}\n";
+    r = run_blanch_in(d, "render job.json -o x.exr");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("unknown key 'camra' in the job (did you mean 'camera'?)"),
+              std::string::npos)
+        << r.err;
+}
+
+}  // namespace
