@@ -57,4 +57,25 @@ struct RgbIlluminantSpectrum {
     }
 };
 
+/// An RGB reflectance and an RGB emission at the three wavelengths of a spectral path, one
+/// per lane (the path integrator's spectral mode).
+inline Rgb albedo_at_wavelengths(Rgb rgb, const WavelengthSet<3>& w) {
+    RgbAlbedoSpectrum s(rgb);
+    return {s(w.lambda_nm[0]), s(w.lambda_nm[1]), s(w.lambda_nm[2])};
+}
+inline Rgb emission_at_wavelengths(Rgb rgb, const WavelengthSet<3>& w) {
+    if (is_black(rgb)) return rgb;
+    if (rgb.x == rgb.y && rgb.y == rgb.z)  // grey: D65 at Y = rgb, no table lookup
+        return Rgb{cie_d65_unit_luminance(w.lambda_nm[0]), cie_d65_unit_luminance(w.lambda_nm[1]),
+                   cie_d65_unit_luminance(w.lambda_nm[2])} *
+               rgb.x;
+    RgbIlluminantSpectrum s(rgb);
+    return {s(w.lambda_nm[0]), s(w.lambda_nm[1]), s(w.lambda_nm[2])};
+}
+/// A non-negative colour that is neither (a mean free path, a coefficient): unbounded.
+inline Rgb unbounded_at_wavelengths(Rgb rgb, const WavelengthSet<3>& w) {
+    RgbUnboundedSpectrum s(rgb);
+    return {s(w.lambda_nm[0]), s(w.lambda_nm[1]), s(w.lambda_nm[2])};
+}
+
 }  // namespace blanch

@@ -5,10 +5,12 @@
 #include <limits>
 
 #include "bsdf/albedo_inversion.h"
+#include "bsdf/bxdf_wavelengths.h"
 #include "bsdf/slab_calibration.h"
 #include "core/frame.h"
 #include "core/hash.h"
 #include "core/sampling.h"
+#include "core/spectrum_to_rgb.h"
 #include "renders/random_walk.h"
 
 namespace blanch {
@@ -34,23 +36,25 @@ PathIntegrator::PathIntegrator(const Scene& scene, int max_depth, LightStrategy 
 }
 
 Rgb PathIntegrator::direct_light(const SurfaceHit& hit, const BxDF& bxdf, const Frame& frame,
-                                 Vec3 wo, float u_pick, Vec2 u_light, uint32_t* rays) const {
+                                 Vec3 wo, float u_pick, Vec2 u_light, uint32_t* rays,
+                                 const WavelengthSet<3>* wl) const {
     if (nee_lights_.empty()) return Rgb(0.0f);
     if (nee_every_light_) {
         // The same 2D sample for every light: each light's estimator stays stratified, and
         // estimators of different lights need not be independent to be unbiased.
         Rgb sum(0.0f);
         for (uint32_t li : nee_lights_)
-            sum += light_sample(li, 1.0f, hit, bxdf, frame, wo, u_light, rays);
+            sum += light_sample(li, 1.0f, hit, bxdf, frame, wo, u_light, rays, wl);
         return sum;
     }
     float pmf;
     size_t k = nee_pick_.sample_discrete(u_pick, &pmf);
-    return light_sample(nee_lights_[k], pmf, hit, bxdf, frame, wo, u_light, rays);
+    return light_sample(nee_lights_[k], pmf, hit, bxdf, frame, wo, u_light, rays, wl);
 }
 
 Rgb PathIntegrator::light_sample(size_t li, float pmf, const SurfaceHit& hit, const BxDF& bxdf,
-                                 const Frame& frame, Vec3 wo, Vec2 u_light, uint32_t* rays) const {
+                                 const Frame& frame, Vec3 wo, Vec2 u_light, uint32_t* rays,
+                                 const WavelengthSet<3>* wl) const {
     auto ls = scene_.lights[li]->sample(hit.p, u_light);
     if (!ls || !(ls->pdf > 0) || is_black(ls->radiance)) return Rgb(0.0f);
     // A direction below the geometric surface cannot be lit from outside.
@@ -65,13 +69,14 @@ Rgb PathIntegrator::light_sample(size_t li, float pmf, const SurfaceHit& hit, co
     float light_pdf = pmf * ls->pdf;
     bool mis = strategy_ == LightStrategy::Mis;
     float w = mis && !ls->delta ? power_heuristic(light_pdf, pdf(bxdf, wo, wi)) : 1.0f;
-    return f * ls->radiance * (w / light_pdf);
+    Rgb radiance = wl ? emission_at_wavelengths(ls->radiance, *wl) : ls->radiance;
+    return f * radiance * (w / light_pdf);
 }
 
 bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& entry,
                                     const Material& material, Vec3 wi_world, Sampler& sampler,
-                                    Rgb& beta, PathSample& out,
-                                    std::optional<BSDFSample>& bs) const {
+                                    Rgb& beta, PathSample& out, std::optional<BSDFSample>& bs,
+                                    const WavelengthSet<3>* wl) const {
     const bool exact = settings_.walk.boundary == WalkBoundary::Exact;
     WalkRandom rng = WalkRandom::from_sampler(sampler);
     WalkEntry we{hit.p, hit.ng, wi_world, hit.prim};
@@ -98,16 +103,18 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
     struct BoundaryLight final : WalkBoundaryLight {
         const PathIntegrator& integrator;
         uint32_t* rays;
+        const WavelengthSet<3>* wl;
         Rgb sum{0.0f};
-        BoundaryLight(const PathIntegrator& i, uint32_t* r) : integrator(i), rays(r) {}
+        BoundaryLight(const PathIntegrator& i, uint32_t* r, const WavelengthSet<3>* w)
+            : integrator(i), rays(r), wl(w) {}
         void at_boundary(const SurfaceHit& h, const RefractiveExitBxDF& interface, Vec3 wo,
                          Rgb throughput, WalkRandom& rnd) override {
             float u_pick = rnd.stream(), u0 = rnd.stream();
             Vec2 u(u0, rnd.stream());
             sum += throughput * integrator.direct_light(h, interface, Frame::from_normal(h.ns), wo,
-                                                        u_pick, u, rays);
+                                                        u_pick, u, rays, wl);
         }
-    } boundary_light(*this, &out.rays);
+    } boundary_light(*this, &out.rays, wl);
     const bool nee = strategy_ != LightStrategy::BsdfOnly;
     auto exit = random_walk(*scene_.geometry, we, medium, rng, settings_.walk, nullptr,
                             exact && nee ? &boundary_light : nullptr);
@@ -139,8 +146,9 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
     const Material& exit_material = *scene_.materials[size_t(xh.material)];
     BxDF xb = exit_material.has_subsurface() ? exit_material.subsurface_exit(xh, entry)
                                              : material.subsurface_exit(xh, entry);
+    if (wl) lift_to_wavelengths(xb, *wl);
     Vec3 xwo(0, 0, 1);
-    if (nee) out.L += beta * direct_light(xh, xb, xf, xwo, x_pick, x_light, &out.rays);
+    if (nee) out.L += beta * direct_light(xh, xb, xf, xwo, x_pick, x_light, &out.rays, wl);
     bs = sample(xb, xwo, x_lobe, x_dir);
     if (!bs || bs->pdf <= 0 || is_black(bs->weight)) return false;
     // The fast exit lobe reflects out of the surface.
@@ -159,6 +167,15 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
     const bool use_nee = strategy_ != LightStrategy::BsdfOnly;
     const bool use_bsdf_hits = strategy_ != LightStrategy::NeeOnly;
     const size_t n_lights = scene_.lights.size();
+    // Spectral mode: the path's wavelengths, from the sampler's next dimension (RGB mode
+    // draws nothing here, so its samples are unchanged).
+    WavelengthSet<3> wavelengths;
+    const WavelengthSet<3>* wl = nullptr;
+    if (settings_.spectral) {
+        wavelengths = sample_visible_wavelengths<3>(sampler.get_1d());
+        wl = &wavelengths;
+    }
+    auto emitted = [wl](Rgb rgb) { return wl ? emission_at_wavelengths(rgb, *wl) : rgb; };
 
     for (int depth = 0;; ++depth) {
         SurfaceHit hit;
@@ -187,14 +204,15 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             Ray r = ray;
             r.tmax = t_surface;
             if (scene_.lights[i]->intersect(r, &t, &Le) && t < t_surface) {
-                out.L += beta * Le * emission_weight(i, ray.d);
+                out.L += beta * emitted(Le) * emission_weight(i, ray.d);
                 t_nearest_light = std::min(t_nearest_light, t);
             }
         }
         if (!has_hit) {
             if (scene_.environment_index >= 0) {
                 size_t ei = size_t(scene_.environment_index);
-                out.L += beta * scene_.lights[ei]->environment(ray.d) * emission_weight(ei, ray.d);
+                out.L += beta * emitted(scene_.lights[ei]->environment(ray.d)) *
+                         emission_weight(ei, ray.d);
             }
             if (depth == 0 && std::isfinite(t_nearest_light)) out.depth = t_nearest_light;
             break;
@@ -223,12 +241,14 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
         float u_rr = sampler.get_1d();
 
         BxDF bxdf = material.bxdf(hit);
+        if (wl) lift_to_wavelengths(bxdf, *wl);
         if (settings_.walk.boundary == WalkBoundary::Exact)
             if (auto* e = std::get_if<SubsurfaceEntryBxDF>(&bxdf)) e->refract_at_entry = true;
         Frame frame = Frame::from_normal(hit.ns);
         Vec3 wo = frame.to_local(wo_world);
 
-        if (use_nee) out.L += beta * direct_light(hit, bxdf, frame, wo, u_pick, u_light, &out.rays);
+        if (use_nee)
+            out.L += beta * direct_light(hit, bxdf, frame, wo, u_pick, u_light, &out.rays, wl);
 
         auto bs = sample(bxdf, wo, u_lobe, u_dir);
         if (!bs || bs->pdf <= 0 || is_black(bs->weight)) break;
@@ -244,7 +264,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             // A transmission enters the medium the entry lobe names; no other BxDF transmits.
             const auto* entry = std::get_if<SubsurfaceEntryBxDF>(&bxdf);
             if (!entry) break;
-            if (!through_medium(hit, *entry, material, wi_world, sampler, beta, out, bs)) break;
+            if (!through_medium(hit, *entry, material, wi_world, sampler, beta, out, bs, wl)) break;
             wi_world = Frame::from_normal(hit.ns).to_world(bs->wi);
         } else if (!(side > 0)) {
             break;
@@ -261,6 +281,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             beta = beta / (1.0f - q);
         }
     }
+    if (wl) out.L = lanes_to_linear_srgb(out.L, *wl);
     return out;
 }
 

@@ -10,6 +10,10 @@
 // surfaces. Both strategies therefore see the same occluders, as MIS needs (Cycles does the
 // same: light objects cast no shadows). BSDF samples are routed by their lobe's flags: a
 // transmission starts a random walk in the medium the entry lobe names.
+// Spectral mode (IntegratorSettings::spectral, docs/spectral.md): each camera sample draws three
+// wavelengths (a hero and companions a third of the CDF apart) and the RGB lanes of every
+// quantity carry them; the BxDF's colours and the lights' emission are lifted by Jakob &
+// Hanika's spectra at each use and the radiance goes to linear sRGB through the CIE observer.
 // Strategies other than MIS exist for testing: NEE-only and BSDF-only must agree with MIS
 // in expectation.
 #pragma once
@@ -19,6 +23,7 @@
 #include "core/distribution.h"
 #include "core/frame.h"
 #include "core/ray.h"
+#include "core/sampled_wavelengths.h"
 #include "core/sampler.h"
 #include "scenes/integrator_settings.h"
 #include "scenes/scene.h"
@@ -53,17 +58,19 @@ class PathIntegrator {
 
   private:
     /// Next event estimation at a vertex: each light, or one picked by power, MIS-weighted.
+    /// `wl`: the path's wavelengths in spectral mode (lights' RGB lifted to them), else null.
     Rgb direct_light(const SurfaceHit& hit, const BxDF& bxdf, const Frame& frame, Vec3 wo,
-                     float u_pick, Vec2 u_light, uint32_t* rays) const;
+                     float u_pick, Vec2 u_light, uint32_t* rays, const WavelengthSet<3>* wl) const;
     /// One light's sample, divided by the probability `pmf` of having chosen it.
     Rgb light_sample(size_t light, float pmf, const SurfaceHit& hit, const BxDF& bxdf,
-                     const Frame& frame, Vec3 wo, Vec2 u_light, uint32_t* rays) const;
+                     const Frame& frame, Vec3 wo, Vec2 u_light, uint32_t* rays,
+                     const WavelengthSet<3>* wl) const;
     /// Light that entered a medium at `hit` through `entry` along wi_world (bs: the entry's
     /// sample): walks to an exit, adds the direct light there and samples the way out into
     /// bs. False if the path ends inside; otherwise `hit` is the exit vertex.
     bool through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& entry, const Material& material,
                         Vec3 wi_world, Sampler& sampler, Rgb& beta, PathSample& out,
-                        std::optional<BSDFSample>& bs) const;
+                        std::optional<BSDFSample>& bs, const WavelengthSet<3>* wl) const;
     const Scene& scene_;
     int max_depth_;
     LightStrategy strategy_;

@@ -18,6 +18,9 @@ struct IntegratorSettings {
     // variance: one light's direct light is not zero on the samples that picked another);
     // with more, one light picked by power. 0: always pick one.
     int nee_every_light_max = 4;
+    // Spectral transport (docs/spectral.md): set from the job's "render": {"spectral": true},
+    // not from this block.
+    bool spectral = false;
 };
 
 /// Parses {"rr_start_depth", "rr_min_probability", "walk_max_bounces",

@@ -96,6 +96,7 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         job.render.noise_threshold = r.get_float("noise_threshold", 0.0f, 0.0f, 1.0f);
         job.render.min_spp = r.get_int("min_spp", 16, 1, 1 << 20);
         job.render.denoise = r.get_bool("denoise", false);
+        job.render.integrator.spectral = r.get_bool("spectral", false);
         if (r.has("noise_metric")) {
             std::string m = r.get_string("noise_metric", "image");
             auto metric = enum_value(kNoiseMetrics, m);
@@ -106,8 +107,11 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
         }
         r.check_unused();
     }
-    if (top.has("integrator"))
+    if (top.has("integrator")) {
+        bool spectral = job.render.integrator.spectral;
         job.render.integrator = parse_integrator_settings(top.child("integrator"));
+        job.render.integrator.spectral = spectral;
+    }
     if (top.has("forces")) {
         Params f = top.child("forces");
         for (const std::string& name : f.keys()) {

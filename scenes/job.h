@@ -40,7 +40,7 @@ struct RenderSettings {
     // Denoise the beauty (core/film_denoise.h): the film keeps the even and odd half buffers
     // as layers, R G B become the denoised beauty and noisy.R/G/B the raw one.
     bool denoise = false;
-    IntegratorSettings integrator;  // the job's "integrator" block
+    IntegratorSettings integrator;  // the job's "integrator" block, and "spectral" from "render"
 };
 
 struct Job {

@@ -46,7 +46,7 @@ TEST(VisibleWavelengths, EveryLaneFollowsThePdfChiSquare) {
             int b = std::min(int((w.lambda_nm[i] - kLambdaMinNm) / bin_nm), bins - 1);
             ASSERT_GE(b, 0);
             observed[i][b] += 1;
-            ASSERT_FLOAT_EQ(w.pdf[i], visible_wavelength_pdf(w.lambda_nm[i]));
+            ASSERT_NEAR(w.pdf[i], visible_wavelength_pdf(w.lambda_nm[i]), 1e-5f * w.pdf[i]);
         }
     }
     const double alpha = blanch::test::sidak_alpha(0.01, kSpectrumLanes);

@@ -89,6 +89,16 @@ inline Scene make_scene(TriangleMesh mesh, Rgb albedo,
     return s;
 }
 
+/// A camera 4 units up +z looking at the origin, fov 20°: a unit sphere fills the frame's centre.
+inline CameraParams looking_at_origin() {
+    CameraParams c;
+    c.from = Vec3(0, 0, 4);
+    c.at = Vec3(0, 0, 0);
+    c.up = Vec3(0, 1, 0);
+    c.fov_deg = 20;
+    return c;
+}
+
 /// Mean of channel c over the film's pixels where alpha == 1 (fully covered).
 inline double mean_covered(const Image& film, int c) {
     double sum = 0;

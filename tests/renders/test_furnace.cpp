@@ -12,14 +12,6 @@ using namespace blanch;
 using namespace blanch::testing;
 
 namespace {
-CameraParams looking_at_origin() {
-    CameraParams c;
-    c.from = Vec3(0, 0, 4);
-    c.at = Vec3(0, 0, 0);
-    c.up = Vec3(0, 1, 0);
-    c.fov_deg = 20;  // the unit sphere fills the centre of the frame
-    return c;
-}
 RenderSettings settings(int res, int spp, int depth) {
     RenderSettings rs;
     rs.width = rs.height = res;

@@ -195,3 +195,22 @@ TEST(Job, MediumMaterialCarriesItsCoefficients) {
                             R"({"type": "medium", "colour": 1})"})
         EXPECT_THROW(medium_from(bad), InputError) << bad;
 }
+
+// "render": {"spectral": true} switches the integrator to spectral transport
+// (docs/spectral.md), whether or not an "integrator" block follows; off by default; not a bool
+// is an error at its line. Catches: the integrator block's parse resetting the flag.
+TEST(Job, SpectralIsARenderKeyThatTheIntegratorBlockKeeps) {
+    EXPECT_FALSE(parse_job(R"({"scene": "a.glb"})", "j.json", "").render.integrator.spectral);
+    Job j = parse_job(R"({"scene": "a.glb", "render": {"spectral": true}})", "j.json", "");
+    EXPECT_TRUE(j.render.integrator.spectral);
+    j = parse_job(R"({"scene": "a.glb", "render": {"spectral": true},
+                      "integrator": {"rr_start_depth": 5}})",
+                  "j.json", "");
+    EXPECT_TRUE(j.render.integrator.spectral);
+    EXPECT_EQ(j.render.integrator.rr_start_depth, 5);
+    InputError e = error_of("{\"scene\": \"a.glb\",\n \"render\": {\"spectral\": 2}}");
+    EXPECT_EQ(e.line(), 2) << e.what();
+    // The integrator block does not take it.
+    e = error_of("{\"scene\": \"a.glb\",\n \"integrator\": {\"spectral\": true}}");
+    EXPECT_NE(std::string(e.what()).find("spectral"), std::string::npos) << e.what();
+}

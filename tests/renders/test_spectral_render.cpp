@@ -1,0 +1,75 @@
+// The path integrator's spectral mode (IntegratorSettings::spectral, docs/spectral.md) on
+// analytic scenes:
+//  * a white Lambert sphere in a uniform grey environment is invisible: the film reads the
+//    environment (1 % of it), through wavelength sampling, lifting and the CIE film;
+//  * a convex coloured sphere under a white environment reads its albedo (2 %: the
+//    Jakob–Hanika round trip's 1 % plus noise);
+//  * a white light's NEE path (a sphere lamp over a white floor) agrees with RGB mode.
+// Catches (docs/testing.md): emission not lifted as D65 (white turns bluish), the film's 1/pdf
+// or the lane count wrong, BxDF colours not lifted (the coloured sphere reads grey), a light
+// sample's radiance left in RGB while the BxDF's is spectral.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "analytic_scenes.h"
+#include "core/sphere_light.h"
+#include "renders/render_image.h"
+
+using namespace blanch;
+using namespace blanch::testing;
+
+namespace {
+
+RenderSettings spectral(int res, int spp, int depth, bool on = true) {
+    RenderSettings rs;
+    rs.width = rs.height = res;
+    rs.spp = spp;
+    rs.max_depth = depth;
+    rs.integrator.spectral = on;
+    return rs;
+}
+
+RenderOptions quiet() {
+    RenderOptions o;
+    o.quiet = true;
+    return o;
+}
+
+}  // namespace
+
+TEST(SpectralRender, WhiteFurnaceReadsTheEnvironment) {
+    Rgb env(0.7f);
+    Scene s = make_scene(icosphere({0, 0, 0}, 1, 4), Rgb(1.0f),
+                         {std::make_shared<EnvironmentLight>(env)}, looking_at_origin(), 32, 32);
+    RenderResult r = render_image(s, spectral(32, 256, 64), quiet());
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean_covered(r.film, c), env[c], 0.01 * env[c]);
+    EXPECT_EQ(r.stats.invalid_samples, 0u);
+    std::cout << "spectral white furnace / environment: " << mean_covered(r.film, 0) / env.x << " "
+              << mean_covered(r.film, 1) / env.y << " " << mean_covered(r.film, 2) / env.z << "\n";
+}
+
+TEST(SpectralRender, ConvexColouredSphereReadsItsAlbedo) {
+    Rgb albedo(0.5f, 0.25f, 0.75f);
+    Scene s =
+        make_scene(icosphere({0, 0, 0}, 1, 4), albedo,
+                   {std::make_shared<EnvironmentLight>(Rgb(1.0f))}, looking_at_origin(), 32, 32);
+    RenderResult r = render_image(s, spectral(32, 256, 8), quiet());
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(mean_covered(r.film, c), albedo[c], 0.02 * albedo[c]) << "channel " << c;
+}
+
+TEST(SpectralRender, LampOverAFloorAgreesWithRgbMode) {
+    // A grey floor (a flat box top) under a white sphere lamp out of the camera's view: direct
+    // light by NEE and BSDF hits, MIS-weighted; spectral and RGB must agree within noise.
+    auto lamp = std::make_shared<SphereLight>(Vec3(0, 2.5f, 0.5f), 0.3f, Rgb(60.0f));
+    Scene a = make_scene(closed_box({-3, -3, -1.2f}, {3, 3, -1}), Rgb(0.6f), {lamp},
+                         looking_at_origin(), 24, 24);
+    RenderResult rgb = render_image(a, spectral(24, 256, 4, false), quiet());
+    RenderResult spec = render_image(a, spectral(24, 256, 4), quiet());
+    for (int c = 0; c < 3; ++c) {
+        double m_rgb = mean_covered(rgb.film, c), m_spec = mean_covered(spec.film, c);
+        EXPECT_GT(m_rgb, 0.01);
+        EXPECT_NEAR(m_spec, m_rgb, 0.015 * m_rgb) << "channel " << c;
+    }
+}
