@@ -157,6 +157,29 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
     return true;
 }
 
+namespace {
+
+// The AOVs of the first surface a camera path meets.
+void record_first_hit(PathSample& out, const SurfaceHit& hit, const Material& material,
+                      int object_id) {
+    out.hit = true;
+    out.depth = hit.t;
+    out.normal = hit.ns;
+    out.aovs = material.aovs(hit);
+    out.object_id = object_id;
+}
+
+}  // namespace
+
+// Russian roulette: a path ends with probability q = max(q_min, 1 − max β); a survivor's
+// throughput is divided by 1 − q, so the estimate stays unbiased.
+bool PathIntegrator::survives_roulette(Rgb& beta, float u) const {
+    float q = std::max(settings_.rr_min_probability, 1.0f - max_component(beta));
+    if (u < q) return false;
+    beta = beta / (1.0f - q);
+    return true;
+}
+
 PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first,
                               bool first_known) const {
     PathSample out;
@@ -225,13 +248,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             hit.ns = -hit.ns;
         }
         const Material& material = *scene_.materials[size_t(hit.material)];
-        if (depth == 0) {
-            out.hit = true;
-            out.depth = hit.t;
-            out.normal = hit.ns;
-            out.aovs = material.aovs(hit);
-            out.object_id = scene_.object_id(hit);
-        }
+        if (depth == 0) record_first_hit(out, hit, material, scene_.object_id(hit));
         if (depth >= max_depth_) break;
 
         float u_pick = sampler.get_1d();
@@ -275,11 +292,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
         prev_p = hit.p;
         ray = Ray{offset_ray_origin(hit.p, hit.ng, wi_world), wi_world};
 
-        if (depth >= settings_.rr_start_depth) {
-            float q = std::max(settings_.rr_min_probability, 1.0f - max_component(beta));
-            if (u_rr < q) break;
-            beta = beta / (1.0f - q);
-        }
+        if (depth >= settings_.rr_start_depth && !survives_roulette(beta, u_rr)) break;
     }
     if (wl) out.L = lanes_to_linear_srgb(out.L, *wl);
     return out;

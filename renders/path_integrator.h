@@ -71,6 +71,9 @@ class PathIntegrator {
     bool through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& entry, const Material& material,
                         Vec3 wi_world, Sampler& sampler, Rgb& beta, PathSample& out,
                         std::optional<BSDFSample>& bs, const WavelengthSet<3>* wl) const;
+    /// Russian roulette on the throughput with the random number u: false ends the path; a
+    /// survivor's beta is reweighted.
+    bool survives_roulette(Rgb& beta, float u) const;
     const Scene& scene_;
     int max_depth_;
     LightStrategy strategy_;
