@@ -6,6 +6,7 @@
 #include <iostream>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace fs = std::filesystem;
@@ -36,8 +37,11 @@ OutputFolder::OutputFolder(std::string command, std::string dir,
                          " writes a folder of files");
     bool empty = true;
     for (const fs::directory_entry& e : fs::directory_iterator(dir_, ec)) {
-        empty = false;
         const std::string name = e.path().filename().string();
+        // Another run's file being written into a folder it has just made (two trace runs
+        // started together, as a farm does): neither foreign nor an earlier output.
+        if (is_temporary_name(name)) continue;
+        empty = false;
         for (const std::string& s : signatures)
             if (matches(s, name)) earlier_ = true;
     }

@@ -10,10 +10,14 @@ namespace blanch::cli {
 namespace {
 constexpr unsigned kFarmDrops = JobOverrides::kThreads | JobOverrides::kQuiet;
 
-// What marks an earlier run of a sequence command in its folder: frames and their sidecars,
-// the lock, the sheet, the farm's scripts (written before any task runs) and `own`.
-std::vector<std::string> sequence_signatures(const std::string& own) {
-    return {"frame_*.json", "frame_*.exr", ".frames.lock", "sheet.png", "farm", own};
+// What marks an earlier run of a sequence command in its folder, or one started just before
+// this one: frames and their sidecars, the lock, the sheet, the farm's scripts (written before
+// any task runs) and the command's `own` files.
+std::vector<std::string> sequence_signatures(std::vector<std::string> own) {
+    std::vector<std::string> s = {"frame_*.json", "frame_*.exr", ".frames.lock", "sheet.png",
+                                  "farm"};
+    s.insert(s.end(), own.begin(), own.end());
+    return s;
 }
 }  // namespace
 
@@ -46,7 +50,9 @@ Job TraceArgs::resolve() {
         throw UsageError("--max-frames must be 1..2147483647");
     t.max_frames = long(max_frames);
     check_folder_output("trace", o.output);
-    OutputFolder("trace", o.output, sequence_signatures("frames.csv"), FolderUse::Resume, o.quiet);
+    OutputFolder("trace", o.output,
+                 sequence_signatures({"frames.csv", "forces.*", "coefficients.*"}),
+                 FolderUse::Resume, o.quiet);
     t.dir = o.output;
     o.output.clear();
     t.filter = !no_filter;
@@ -88,7 +94,7 @@ Job TurntableArgs::resolve() {
         throw UsageError("--lights must be orbit or fixed, not '" + lights + "'");
     t.lights_orbit = lights == "orbit";
     check_folder_output("turntable", o.output);
-    OutputFolder("turntable", o.output, sequence_signatures("turntable.mp4"), FolderUse::Resume,
+    OutputFolder("turntable", o.output, sequence_signatures({"turntable.mp4"}), FolderUse::Resume,
                  o.quiet);
     t.dir = o.output;
     o.output.clear();

@@ -17,6 +17,10 @@
 namespace blanch {
 namespace fs = std::filesystem;
 
+bool is_temporary_name(const std::string& filename) {
+    return filename.size() > 1 && filename[0] == '.' && filename.find(".tmp-") != std::string::npos;
+}
+
 std::string temporary_path_for(const std::string& path) {
     static std::atomic<unsigned> counter{0};
     // The host name as well as the pid: processes on two machines sharing the folder (a render

@@ -9,6 +9,9 @@ namespace blanch {
 /// the format from it): "dir/name.exr" -> "dir/.name.tmp-<host>-<pid>-<n>.exr", unique across
 /// the machines of a farm that share the folder.
 std::string temporary_path_for(const std::string& path);
+/// Whether a file name is one temporary_path_for makes: a write in progress (or one a killed
+/// process left), not a finished output.
+bool is_temporary_name(const std::string& filename);
 
 /// Calls write(tmp) and renames tmp over `path`; removes tmp and rethrows if write throws.
 /// Creates missing parent folders.

@@ -70,6 +70,18 @@ TEST(CliFolders, AFolderOfOtherFilesIsRefusedBeforeAnyWorkAndKept) {
     EXPECT_TRUE(fs::exists(d / "mine/notes.txt"));
 }
 
+// Two runs started together into a new folder (a farm's tasks, JobInputs.TwoTrace...): the
+// second sees the folder the first has just made, holding only that run's temporary files.
+// Catches: the temporaries counted as foreign files, which refused the second run (exit 2).
+TEST(CliSequence, AFolderHoldingOnlyAnotherRunsTemporariesIsNotRefused) {
+    const fs::path d = blanch::testing::scratch_dir("folders_temporaries", true);
+    fs::create_directories(d / "seq");
+    std::ofstream(d / "seq/.frame_0001.tmp-host-123-0.exr") << "being written";
+    CliResult r = run_blanch_in(d, "turntable -q --count 1 --res 8x6 --spp 1 -o seq");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(d / "seq/frame_0001.exr"));
+}
+
 TEST(CliSequence, AStaleMp4AndFramesPastTheEndAreRemoved) {
     const fs::path d = blanch::testing::scratch_dir("folders_sequence", true);
     const std::string base = "turntable --res 8x6 -o seq ";

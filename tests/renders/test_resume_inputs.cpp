@@ -180,13 +180,14 @@ TEST(JobInputs, TwoTraceProcessesWritingOneFolderLeaveEachFrameFromOneRun) {
         ASSERT_EQ(
             blanch::testing::run_blanch(args(seed, dir / ("ref" + std::to_string(seed)))).code, 0);
     const fs::path shared = dir / "shared";
-    const pid_t a = blanch::testing::start_blanch(args(1, shared) + " 2>/dev/null");
-    const pid_t b = blanch::testing::start_blanch(args(2, shared) + " 2>/dev/null");
+    const std::string err_a = (dir / "run1.err").string(), err_b = (dir / "run2.err").string();
+    const pid_t a = blanch::testing::start_blanch(args(1, shared) + " 2>" + err_a);
+    const pid_t b = blanch::testing::start_blanch(args(2, shared) + " 2>" + err_b);
     int status_a = 0, status_b = 0;
     ASSERT_EQ(waitpid(a, &status_a, 0), a);
     ASSERT_EQ(waitpid(b, &status_b, 0), b);
-    EXPECT_TRUE(WIFEXITED(status_a) && WEXITSTATUS(status_a) == 0);
-    EXPECT_TRUE(WIFEXITED(status_b) && WEXITSTATUS(status_b) == 0);
+    EXPECT_TRUE(WIFEXITED(status_a) && WEXITSTATUS(status_a) == 0) << blanch::testing::slurp(err_a);
+    EXPECT_TRUE(WIFEXITED(status_b) && WEXITSTATUS(status_b) == 0) << blanch::testing::slurp(err_b);
     using blanch::testing::slurp;
     auto pixels = [](const fs::path& p) { return read_image(p.string(), false).pixels; };
     int mixed = 0;
