@@ -59,6 +59,11 @@ long peak_rss_kb(const std::string& res, bool checkpoint) {
 // checkpointed render builds its file in memory besides the film and the sums: the estimate
 // without it (276 B a pixel) was below the 320 B a pixel such a render used.
 TEST(RenderMemory, PeakResidentMemoryOfARenderIsWithinTheEstimate) {
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan's shadow memory and its quarantine of freed blocks are resident too: the sanitized
+    // build's RSS does not measure the renderer's allocations (120 MB against 117 plain).
+    GTEST_SKIP() << "peak RSS is not the renderer's under AddressSanitizer";
+#endif
     for (bool checkpoint : {false, true}) {
         const double measured =
             1024.0 * double(peak_rss_kb("640x640", checkpoint) - peak_rss_kb("16x16", checkpoint));
