@@ -49,6 +49,19 @@ inline double walk_effective_attenuation(float rho, float mfp_mm, AlbedoInversio
     return std::sqrt(3.0 * sa * st);
 }
 
+/// What a slab of walk albedo `walk_rho` (the medium the integrator builds from it) and
+/// thickness_m returns when lit by uniform diffuse light on both sides: Kubelka–Munk's R + T.
+/// It is the albedo the fast walk's exit lobe sums its internal reflections with: light the
+/// coat reflects back in comes out again with the slab's return, not the half-space's. walk_rho
+/// itself where the thickness is unknown (0) or the slab thick.
+inline float slab_return_albedo(float walk_rho, float mfp_mm, float thickness_m,
+                                AlbedoInversion inversion) {
+    if (!(walk_rho > 0) || !(walk_rho < 1) || !(thickness_m > 0) || !std::isfinite(thickness_m))
+        return walk_rho;
+    double x = walk_effective_attenuation(walk_rho, mfp_mm, inversion) * thickness_m;
+    return float(km_slab_reflectance_plus_transmittance(walk_rho, x));
+}
+
 /// The walk albedo that makes a slab of thickness_m, lit on both sides, return `rho` (the
 /// semi-infinite calibrated albedo); rho itself where the slab is thick or thickness unknown.
 /// Once per walk, so the root is found by the Illinois variant of regula falsi on
@@ -83,13 +96,23 @@ inline float slab_calibrated_albedo(float rho, float mfp_mm, float thickness_m,
     return float(r);
 }
 
-/// Per channel.
+/// Per channel, of an albedo and the mean free paths: f(rho, mfp_mm, thickness_m, inversion).
+template <class PerChannel>
+inline Rgb slab_per_channel(PerChannel f, Rgb rho, Rgb mfp_mm, float thickness_m,
+                            AlbedoInversion inversion) {
+    Rgb out;
+    for (int i = 0; i < 3; ++i) out[i] = f(rho[i], mfp_mm[i], thickness_m, inversion);
+    return out;
+}
 inline Rgb slab_calibrated_albedo(Rgb rho, Rgb mfp_mm, float thickness_m,
                                   AlbedoInversion inversion) {
-    Rgb out;
-    for (int i = 0; i < 3; ++i)
-        out[i] = slab_calibrated_albedo(rho[i], mfp_mm[i], thickness_m, inversion);
-    return out;
+    float (*f)(float, float, float, AlbedoInversion) = slab_calibrated_albedo;
+    return slab_per_channel(f, rho, mfp_mm, thickness_m, inversion);
+}
+inline Rgb slab_return_albedo(Rgb walk_rho, Rgb mfp_mm, float thickness_m,
+                              AlbedoInversion inversion) {
+    float (*f)(float, float, float, AlbedoInversion) = slab_return_albedo;
+    return slab_per_channel(f, walk_rho, mfp_mm, thickness_m, inversion);
 }
 
 }  // namespace blanch

@@ -81,16 +81,23 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
     WalkRandom rng = WalkRandom::from_sampler(sampler);
     WalkEntry we{hit.p, hit.ng, wi_world, hit.prim};
     WalkMedium medium;
+    // The fast exit lobe sums the coat's internal reflections with the albedo the medium
+    // returns where the light entered: a calibrated entry's albedo is that by construction
+    // (its walk albedo is solved for it); an uncalibrated thin part's is its slab's R + T.
+    SubsurfaceEntryBxDF exit_entry = entry;
     if (entry.coefficients_given) {
         medium.sigma_s = entry.sigma_s;
         medium.sigma_t = entry.sigma_t;
         medium.g = entry.g;
     } else {
         Rgb walk_albedo = entry.albedo;
+        const float thickness_m = scene_.geometry->slab_thickness(hit.prim, hit.ng);
         if (entry.thin_part_calibration)
-            walk_albedo = slab_calibrated_albedo(walk_albedo, entry.mfp_mm,
-                                                 scene_.geometry->slab_thickness(hit.prim, hit.ng),
+            walk_albedo = slab_calibrated_albedo(walk_albedo, entry.mfp_mm, thickness_m,
                                                  settings_.albedo_inversion);
+        else  // the exit lobe's albedo is what this medium returns at this thickness
+            exit_entry.albedo = slab_return_albedo(walk_albedo, entry.mfp_mm, thickness_m,
+                                                   settings_.albedo_inversion);
         SubsurfaceCoefficients c =
             coefficients_from_albedo(walk_albedo, entry.mfp_mm, settings_.albedo_inversion);
         medium.sigma_s = c.sigma_s;
@@ -144,8 +151,8 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
         return dot(exit->w_exit, xh.ng) > 0;
     }
     const Material& exit_material = *scene_.materials[size_t(xh.material)];
-    BxDF xb = exit_material.has_subsurface() ? exit_material.subsurface_exit(xh, entry)
-                                             : material.subsurface_exit(xh, entry);
+    BxDF xb = exit_material.has_subsurface() ? exit_material.subsurface_exit(xh, exit_entry)
+                                             : material.subsurface_exit(xh, exit_entry);
     if (wl) lift_to_wavelengths(xb, *wl);
     Vec3 xwo(0, 0, 1);
     if (nee) out.L += beta * direct_light(xh, xb, xf, xwo, x_pick, x_light, &out.rays, wl);

@@ -296,10 +296,11 @@ struct ThinSlab {
 };
 
 // A 40 cm wide slab `thickness_m` thick of skin at `colour` in subsurface mode, its top face
-// filling the view (35° off the normal): in a white furnace, or lit from above only by a
-// distant light (irradiance π, so a white Lambertian top would read 1) with a black surround.
+// filling the view (view_deg off the normal, 0.5 m away): in a white furnace, or lit from above
+// only by a distant light (irradiance π, so a white Lambertian top would read 1) with a black
+// surround.
 ThinSlab render_thin_slab(Rgb colour, SkinCalibration calibration, float thickness_m, bool furnace,
-                          int spp) {
+                          int spp, float view_rad = 0.61f, float fov_deg = 10) {
     auto tex = std::make_shared<SkinTextures>();
     auto img = std::make_shared<Image>(1, 1, 3);
     img->set_rgb(0, 0, colour);
@@ -309,9 +310,9 @@ ThinSlab render_thin_slab(Rgb colour, SkinCalibration calibration, float thickne
     p.calibration = calibration;
     CameraParams cam;
     cam.at = Vec3(0, 0, 0);
-    cam.from = Vec3(0, std::cos(0.61f), std::sin(0.61f)) * 0.5f;
+    cam.from = Vec3(0, std::cos(view_rad), std::sin(view_rad)) * 0.5f;
     cam.up = Vec3(0, 1, 0);
-    cam.fov_deg = 10;
+    cam.fov_deg = fov_deg;
     std::shared_ptr<const Light> light =
         furnace ? std::shared_ptr<const Light>(std::make_shared<EnvironmentLight>(Rgb(1.0f)))
                 : std::make_shared<DirectionalLight>(Vec3(0.2f, -1, 0.1f), Rgb(kPi));
@@ -346,26 +347,48 @@ ThinSlab render_thin_slab(Rgb colour, SkinCalibration calibration, float thickne
     return out;
 }
 
+// What a light box's photograph of the slab means to the calibration: its bihemispherical
+// reflectance in a white furnace, (1/π) ∫ L(ωo) cos θo dωo, the mean of the directional
+// readings over views stratified uniformly in cos² θo (midpoints of kViews strata; a narrow
+// field keeps grazing views on the top face). A single view would read the directional
+// albedo, which the coat's Fresnel moves off the bihemispherical one (−1.3 % at 35° for a
+// colour of 0.3, docs/rendering.md "By angle").
+ThinSlab photograph_thin_slab(Rgb colour, float thickness_m, int spp) {
+    constexpr int kViews = 6;
+    ThinSlab out;
+    Rgb var(0.0f);
+    for (int i = 0; i < kViews; ++i) {
+        const float mu = std::sqrt((float(i) + 0.5f) / kViews);
+        ThinSlab v = render_thin_slab(colour, SkinCalibration::None, thickness_m, true, spp,
+                                      std::acos(mu), 4);
+        out.mean += v.mean / float(kViews);
+        var += v.se * v.se / float(kViews * kViews);
+        out.slab_thickness_m = v.slab_thickness_m;
+    }
+    for (int c = 0; c < 3; ++c) out.se[c] = std::sqrt(var[c]);
+    return out;
+}
+
 }  // namespace
 
-// 1. A 5 mm slab of known medium (the walk's albedo given directly: "calibration": "none"),
-//    rendered in a white furnace, is the photographed colour: it holds the light that crossed
-//    the slab from below, as a light box's photo of a finger does.
+// 1. A slab of known medium (the walk's albedo given directly: "calibration": "none") 3, 5
+//    and 10 mm thick, photographed in a white furnace (its bihemispherical reflectance): the
+//    colour holds the light that crossed the slab from below, as a light box's photo of a
+//    finger does.
 // 2. The skin is calibrated to that colour ("photo": the coat inversion for a half-space, then
 //    the walk's albedo lowered for the slab's thickness).
 // 3. The walk's albedo the calibration arrives at is the known medium's within 2 %.
-// 4. Lit from one side only, the calibrated slab renders as the known medium does, within noise.
-// Catches: the thin-part correction skipped (the calibrated albedo comes back too high, and
-// the one-sided render too bright: red by ~5 % at 5 mm), a slab thickness read from the wrong
-// side, and a correction that overshoots.
-//
-// Disabled: it fails today, by the residuals in docs/rendering.md ("The calibration as a loop,
-// measured"), which it prints; run it with --gtest_also_run_disabled_tests. It is the acceptance
-// test of a calibration against the renderer's own slab response.
-TEST(Calibration, DISABLED_ThinSlabCalibratedToItsOwnFurnaceColourRecoversItsMedium) {
+// 4. Lit from one side only, the calibrated slab renders as the known medium does, within 3
+//    standard errors.
+// Catches: the thin-part correction skipped (the walk albedo comes back at the half-space
+// inversion, red 0.99 at 3 mm), the fast exit lobe summing its internal reflections with the
+// walk's own albedo where the slab returns more (red 9 / 6 / 2.5 % low at 3 / 5 / 10 mm), a
+// photograph read at one angle (the directional albedo: blue 1.6 % low, one-sided blue −3.3
+// se), a slab thickness read from the wrong side, and a correction that overshoots.
+TEST(Calibration, ThinSlabCalibratedToItsOwnFurnaceColourRecoversItsMedium) {
     const Rgb known(0.9f, 0.6f, 0.45f);  // the medium's diffuse albedo, red crossing the slab
     for (const float d_m : {0.003f, 0.005f, 0.01f}) {
-        const ThinSlab photo = render_thin_slab(known, SkinCalibration::None, d_m, true, 256);
+        const ThinSlab photo = photograph_thin_slab(known, d_m, 64);
         EXPECT_NEAR(photo.slab_thickness_m, d_m, 0.02f * d_m);
         // The calibration's walk albedo for that colour, as the integrator builds it.
         auto tex = std::make_shared<SkinTextures>();
