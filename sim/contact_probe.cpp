@@ -93,4 +93,42 @@ FingerContacts ContactProbe::measure(const World& world,
     return out;
 }
 
+ObjectContacts ContactProbe::object_forces(const World& world) const {
+    const mjModel* m = world.m();
+    const mjData* d = world.d();
+    ObjectContacts out;
+    std::array<double, 5> weight{};
+    for (int c = 0; c < d->ncon; ++c) {
+        const mjContact& con = d->contact[c];
+        if (con.geom1 != object_geom_ && con.geom2 != object_geom_) continue;
+        mjtNum fr[6];
+        mj_contactForce(m, d, c, fr);
+        // The force in the contact frame acts on geom2 (the frame's normal points from geom1
+        // to geom2); its rows are the frame's axes in world coordinates.
+        Vec3 f(0);
+        for (int k = 0; k < 3; ++k)
+            f += Vec3(float(con.frame[3 * k]), float(con.frame[3 * k + 1]),
+                      float(con.frame[3 * k + 2])) *
+                 float(fr[k]);
+        const int hand_geom = con.geom1 == object_geom_ ? con.geom2 : con.geom1;
+        if (con.geom1 == object_geom_) f = -f;
+        const Vec3 p(float(con.pos[0]), float(con.pos[1]), float(con.pos[2]));
+        size_t digit = 5;
+        for (size_t k = 0; k < 5; ++k)
+            if (geom_[k] == hand_geom) digit = k;
+        if (digit == 5) {
+            out.other_force_n += f;
+            continue;
+        }
+        out.distal_force_n[digit] += f;
+        const double w = std::max(0.0, double(fr[0]));
+        out.distal_point_m[digit] += p * float(w);
+        weight[digit] += w;
+    }
+    for (size_t k = 0; k < 5; ++k)
+        out.distal_point_m[k] =
+            weight[k] > 0 ? out.distal_point_m[k] / float(weight[k]) : Vec3(0, 0, 0);
+    return out;
+}
+
 }  // namespace blanch::sim

@@ -19,6 +19,16 @@
 
 namespace blanch::sim {
 
+/// The contact forces on the held object (world frame, newtons on the object): each distal
+/// phalanx's total (normal and friction) with its force-weighted point of application, and
+/// the rest of the hand's (proximal phalanges, palm) summed. With the object's weight and any
+/// spring they are every force on it, so a test can check its statics.
+struct ObjectContacts {
+    std::array<Vec3, 5> distal_force_n{};
+    std::array<Vec3, 5> distal_point_m{};  // zero where the phalanx does not touch
+    Vec3 other_force_n{0, 0, 0};
+};
+
 /// Pad frames and joint addresses of the five distal phalanges of a world.
 class ContactProbe {
   public:
@@ -29,6 +39,8 @@ class ContactProbe {
     /// `hinge_rad` (HandModel::hinges order): the angles of the instant the contacts describe,
     /// which mj_step2 has already advanced in qpos.
     FingerContacts measure(const World& world, const std::vector<double>& hinge_rad) const;
+    /// The forces every hand contact applies on the object (after mj_step2).
+    ObjectContacts object_forces(const World& world) const;
 
   private:
     const HandModel& hand_;

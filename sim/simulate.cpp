@@ -173,6 +173,7 @@ SimResult simulate(const Scenario& sc, const GltfAsset& asset, const JointGains&
         s.forces_n = measured;
         s.targets_n = target;
         s.contact = probe.measure(w, hinge);
+        s.on_object = probe.object_forces(w);
         std::vector<Quat> rel;
         for (size_t b = 0; b < moving_body.size(); ++b)
             rel.push_back((from_mj(d->xquat + 4 * parent_body[b]).conjugate() *

@@ -46,6 +46,7 @@ struct SimSample {
     Vec3 object_m;                  // object centre
     Quat object_rotation;           // object orientation (local to world)
     FingerContacts contact{};       // per distal phalanx: CoP, spread, DIP (sim/contact_probe.h)
+    ObjectContacts on_object;       // the contact forces on the object (not logged to files)
 };
 
 struct SimResult {

@@ -115,20 +115,23 @@ TEST(ContactSpline, OverForceAloneIsTheForceSplineToFloatPrecision) {
     }
 }
 
-TEST(ContactSpline, InterpolatesExactlyAtLambdaZeroAndIsZeroAtTheReference) {
+// At λ = 0 the spline interpolates its examples of a curved field in three contact
+// dimensions; at λ > 0 it no longer does (it smooths). Fails if the kernel block, the tail or
+// the metric of the fit and of the evaluation disagree, or if λ is ignored. (Away from the
+// examples: ReproducesAnAffineChangeOutsideTheExamplesHull; at the reference:
+// ContinuousAtTheReferenceForceWhenSmoothing.)
+TEST(ContactSpline, InterpolatesItsExamplesAtLambdaZeroAndSmoothsAboveIt) {
+    const std::vector<ContactDim> dims = {ContactDim::Force, ContactDim::CopX, ContactDim::CopY};
+    const std::vector<double> scales = {1.0, 2.0, 1.5};
     auto x = scattered(20, 3);
     std::vector<Coefficients> y;
     for (const auto& p : x) y.push_back(field(p));
-    ContactSpline c = ContactSpline::fit({ContactDim::Force, ContactDim::CopX, ContactDim::CopY}, x,
-                                         y, {1.0, 2.0, 1.5}, 0.0);
+    ContactSpline c = ContactSpline::fit(dims, x, y, scales, 0.0);
     for (size_t i = 0; i < x.size(); ++i)
         for (int k = 0; k < kComponents; ++k)
             EXPECT_NEAR(c.evaluate_unclamped(x[i])[k], y[i][k], 1e-9 * (1 + std::abs(y[i][k])));
-    // No contact, no change, wherever the CoP is.
-    EXPECT_EQ(c(std::vector<double>{0.0, 3.0, -2.0}), Coefficients{});
-    // With λ > 0 it smooths: no longer exact.
-    ContactSpline r = ContactSpline::fit({ContactDim::Force, ContactDim::CopX, ContactDim::CopY}, x,
-                                         y, {1.0, 2.0, 1.5}, 10.0);
+    // With λ > 0 it smooths a curved field: no longer exact at the examples.
+    ContactSpline r = ContactSpline::fit(dims, x, y, scales, 10.0);
     double worst = 0;
     for (size_t i = 1; i < x.size(); ++i)
         worst = std::max(worst, std::abs(r.evaluate_unclamped(x[i])[0] - y[i][0]));

@@ -158,16 +158,27 @@ TEST(EigenTextures, SpanHoldsTheTrueQuantityChanges) {
     EXPECT_FLOAT_EQ(mx, 1.0f);
 }
 
-TEST(Model, ZeroForceGivesExactlyZeroCoefficients) {
+// The quantity change is measured from the reference (0 N) example, so that example's own
+// coefficients are zero, and the spline leaves zero continuously as the force rises: at a force
+// eps above the reference the coefficients are within 10x the steepest secant slope times eps
+// (a spline through (0, 0) with a finite slope). Fails if the reference is not subtracted, or
+// if the spline jumps as force leaves the reference (a smoothed fit not passing through zero).
+TEST(Model, CoefficientsLeaveZeroContinuouslyAtTheReference) {
     const FingertipModel& m = noisy_fit().fit.model;
-    for (double f : {0.0, -1.0, m.examples[0].force_n}) {
-        auto y = m.coefficients(f);
-        for (int k = 0; k < kMaxComponents; ++k)
-            EXPECT_EQ(y[k], 0.0f) << "component " << k << " at " << f << " N";
-    }
     for (int k = 0; k < kMaxComponents; ++k) EXPECT_EQ(m.examples[0].coefficients[k], 0.0);
-    // And the synthesis at zero force is the base image.
-    Image s = m.synthesize(0.0);
+    double slope = 0;
+    for (size_t i = 1; i < m.examples.size(); ++i)
+        for (int k = 0; k < m.components; ++k)
+            slope = std::max(slope, std::abs(m.examples[i].coefficients[k]) /
+                                        (m.examples[i].force_n - m.examples[0].force_n));
+    ASSERT_GT(slope, 0.0);
+    for (double eps : {1e-2, 1e-4, 1e-6}) {
+        auto y = m.coefficients(m.examples[0].force_n + eps);
+        for (int k = 0; k < m.components; ++k)
+            EXPECT_LE(std::abs(y[k]), 10 * slope * eps) << "component " << k << " at +" << eps;
+    }
+    // And the synthesis at the reference is the base image.
+    Image s = m.synthesize(m.examples[0].force_n);
     for (size_t i = 0; i < s.pixels.size(); i += 97)
         EXPECT_NEAR(s.pixels[i], m.base.pixels[i], 1e-6);
 }

@@ -185,38 +185,86 @@ TEST(SimTargets, EveryScenarioTracksItsLoggedTargetsOnItsPlateau) {
     }
 }
 
-// On the rod the fingers press at angles to the thumb, so the force that balances theirs along
-// its normal is less than the sum of their shares, and the thumb reaches it. Asked for its own
-// share (the grip) instead, untracked, the thumb's pad falls far short (measured 26 % of it:
-// the rod rolls toward the palm, onto the thumb's proximal phalanx).
-TEST(SimTargets, OnTheRodTheThumbsTargetBalancesTheFingers) {
+// Statics of the rod held at rest. The contact forces logged on it and its weight sum to zero
+// over the plateau (Newton's first law, the hand's other contacts included), so they are all
+// of them. The rod's surface normal at each distal phalanx's point of contact is radial (the
+// cylinder's geometry, not the contact frames the controller reads): a finger pressing with
+// normal force N along -n_f pushes along the thumb's line n_0 with N (-n_f . n_0), and the
+// thumb's target is the sum of the fingers' targets so projected, what balances them along
+// its line. MuJoCo collides capsules with cylinders by a general convex method whose normals
+// are approximate; the target is allowed what a 5 degree error in each finger's normal makes
+// (N sin(theta) 5 degrees each). The balance is below the fingers' sum (they press at angles
+// to the thumb), and the thumb meets it within the 10 % every tracked digit is held to
+// (SimTargets.EveryScenarioTracksItsLoggedTargetsOnItsPlateau). Asked instead for its own
+// share of the grip, more than the balance, it misses by more than those 10 % (the rod rolls
+// toward the palm, onto the thumb's proximal phalanx).
+TEST(SimTargets, OnTheRodTheThumbsTargetBalancesTheFingersAlongItsLine) {
     Scenario s = shipped("cylinder-grip.json");
     ASSERT_EQ(s.thumb_target, ThumbTarget::Balance);
     s.duration_s = 2.0;
     SimResult r = simulate(s, hand_asset());
-    double target = 0, fingers = 0;
+    const double half_length_m = 0.5 * s.object.size_m[1];
+    const Vec3 weight_n = r.gravity_dir * float(s.gravity_m_s2 * s.object.mass_kg);
+    const double kNormalError = 5 * 3.14159265358979 / 180;
+    double target = 0, balance = 0, allowed = 0, fingers = 0, pressed = 0;
+    Vec3 net(0);
     int n = 0;
-    for (const SimSample& x : r.samples)
-        if (x.t_s >= 1.5) {
-            target += x.targets_n[0];
-            for (size_t d = 1; d < 5; ++d) fingers += x.targets_n[d];
-            ++n;
+    for (const SimSample& x : r.samples) {
+        if (x.t_s < 1.5) continue;
+        const ObjectContacts& c = x.on_object;
+        net += c.other_force_n + weight_n;
+        const Vec3 axis = x.object_rotation.rotate(Vec3(0, 0, 1));
+        std::array<Vec3, 5> normal{};
+        for (size_t d = 0; d < 5; ++d) {
+            ASSERT_GT(x.contact[d].force_n, 0.0) << kFingerNames[d] << " at " << x.t_s << " s";
+            const Vec3 p = c.distal_point_m[d] - x.object_m;
+            EXPECT_LT(std::abs(dot(p, axis)), half_length_m) << kFingerNames[d] << ": off the side";
+            normal[d] = normalize(p - axis * dot(p, axis));
+            net += c.distal_force_n[d];
+            pressed += length(c.distal_force_n[d]);
         }
-    target /= n, fingers /= n;
-    std::printf("rod: thumb target %.3f N, fingers' targets sum %.3f N\n", target, fingers);
-    EXPECT_LT(target, 0.97 * fingers);
-    EXPECT_GT(target, 0.6 * fingers);
+        for (size_t d = 1; d < 5; ++d) {
+            const double cosine = -double(dot(normal[d], normal[0]));
+            balance += x.targets_n[d] * std::max(0.0, cosine);
+            allowed +=
+                x.targets_n[d] * std::sqrt(std::max(0.0, 1 - cosine * cosine)) * kNormalError;
+            fingers += x.targets_n[d];
+        }
+        target += x.targets_n[0];
+        ++n;
+    }
+    ASSERT_GT(n, 10);
+    target /= n, balance /= n, allowed /= n, fingers /= n;
+    const double net_fraction = double(length(net)) / pressed;
+    std::printf(
+        "rod: thumb target %.3f N, the fingers' balance along its line %.3f +- %.3f N, "
+        "their sum %.3f N; mean net force on the rod %.2g of the contacts'\n",
+        target, balance, allowed, fingers, net_fraction);
+    EXPECT_LT(net_fraction, 0.01) << "the logged contacts and the weight do not balance";
+    EXPECT_NEAR(target, balance, allowed);
+    EXPECT_LT(balance + allowed, fingers) << "the fingers were meant to press at angles to it";
     EXPECT_LT(std::abs(tracking_error(r, 1.5, 2.0)[0]), 0.1);
     s.thumb_target = ThumbTarget::Share;
     SimResult share = simulate(s, hand_asset());
+    double share_target = 0;
+    int m = 0;
+    for (const SimSample& x : share.samples)
+        if (x.t_s >= 1.5) share_target += x.targets_n[0], ++m;
+    share_target /= m;
     const double e = tracking_error(share, 1.5, 2.0)[0];
-    std::printf("rod, thumb asked for the grip: %+.1f %%\n", 100 * e);
-    EXPECT_LT(e, -0.1) << "a fixed share was expected to miss on the curved side";
+    std::printf("rod, thumb asked for its share %.2f N: %+.1f %%\n", share_target, 100 * e);
+    ASSERT_GT(share_target, balance + allowed) << "the share was meant to ask more than that";
+    EXPECT_LT(e, -0.1) << "asked for more than the balance, the thumb was expected to miss";
 }
 
-// Figure 14: with the tracking held from the spring's start the pull redistributes the
-// forces against the unchanged targets (the block turns in the compliant grasp: measured
-// middle +28 %, ring +29 %); an integral term left on cancels that.
+// Figure 14. From the spring's start the controller holds its commands: the targets stay
+// grip x share while the pull turns the block in the compliant grasp. Statics on the plateau
+// after the pull: the logged contact forces, the weight and the spring as the scenario
+// specifies it (k (anchor - attachment point), the block at rest) sum to zero, so the pull the
+// fingers answer is the one asked for. The answer (the paper's caption): the middle and ring
+// fingers press harder, each by more than three standard deviations of its samples on either
+// plateau, against unchanged targets. With the integral term left on, every finger ends
+// within the 10 % every tracked digit is held to.
 TEST(SimTargets, HeldTrackingLetsTheSpringRedistributeTheForces) {
     Scenario s = shipped("spring-pull.json");
     ASSERT_TRUE(s.spring.has_value());
@@ -226,16 +274,55 @@ TEST(SimTargets, HeldTrackingLetsTheSpringRedistributeTheForces) {
     const double after = s.spring->end_s + 0.5, end = s.duration_s;
     for (const SimSample& x : held.samples)
         for (size_t d = 0; d < 5; ++d) ASSERT_DOUBLE_EQ(x.targets_n[d], x.grip_n * s.shares[d]);
-    const std::array<double, 5> e = tracking_error(held, after, end);
-    std::printf("after the pull: index %+.1f %%, middle %+.1f %%, ring %+.1f %%\n", 100 * e[1],
-                100 * e[2], 100 * e[3]);
-    // The paper's caption: the middle and ring fingers press harder as the block turns.
-    EXPECT_GT(e[2], 0.15) << "the middle should take more";
-    EXPECT_GT(e[3], 0.15) << "the ring should take more";
+    const SpringSpec& spring = *s.spring;
+    const Vec3 weight_n = held.gravity_dir * float(s.gravity_m_s2 * s.object.mass_kg);
+    const Vec3 spring_start =
+        held.object_start_m + held.samples.front().object_rotation.rotate(spring.attach_local_m);
+    Vec3 net(0), pulled(0);
+    double pressed = 0;
+    int n = 0;
+    for (const SimSample& x : held.samples) {
+        if (x.t_s < after) continue;
+        const Vec3 attached = x.object_m + x.object_rotation.rotate(spring.attach_local_m);
+        const Vec3 pull_n =
+            (spring_start + spring.pull_m - attached) * float(spring.stiffness_n_per_m);
+        net += x.on_object.other_force_n + weight_n + pull_n;
+        for (size_t d = 0; d < 5; ++d) {
+            net += x.on_object.distal_force_n[d];
+            pressed += length(x.on_object.distal_force_n[d]);
+        }
+        pulled += pull_n;
+        ++n;
+    }
+    ASSERT_GT(n, 10);
+    std::printf(
+        "after the pull: the spring pulls %.2f N; net force on the block %.2g of the "
+        "contacts'\n",
+        double(length(pulled)) / n, double(length(net)) / pressed);
+    EXPECT_LT(double(length(net)) / pressed, 0.01) << "the contacts do not balance the spring";
+    // Mean and standard deviation of a digit's normal force over [t0, t1].
+    auto plateau = [&](size_t d, double t0, double t1) {
+        double sum = 0, sum2 = 0;
+        int k = 0;
+        for (const SimSample& x : held.samples)
+            if (x.t_s >= t0 && x.t_s <= t1)
+                sum += x.forces_n[d], sum2 += x.forces_n[d] * x.forces_n[d], ++k;
+        const double mean = sum / k;
+        return std::make_pair(mean, std::sqrt(std::max(0.0, sum2 / k - mean * mean)));
+    };
+    const double hold_start = *s.tracking_until_s - 0.5;
+    for (size_t d : {size_t(2), size_t(3)}) {
+        const auto [before, sd_before] = plateau(d, hold_start, *s.tracking_until_s);
+        const auto [later, sd_later] = plateau(d, after, end);
+        std::printf("%s: %.3f +- %.3f N held, %.3f +- %.3f N after the pull\n", kFingerNames[d],
+                    before, sd_before, later, sd_later);
+        EXPECT_GT(later - before, 3 * std::max(sd_before, sd_later))
+            << kFingerNames[d] << " should press harder";
+    }
     s.tracking_until_s.reset();
     const std::array<double, 5> on = tracking_error(simulate(s, hand_asset()), after, end);
     for (size_t d = 1; d < 4; ++d)
-        EXPECT_LT(std::abs(on[d]), 0.05) << kFingerNames[d] << ": tracking should cancel it";
+        EXPECT_LT(std::abs(on[d]), 0.1) << kFingerNames[d] << ": tracking should cancel it";
 }
 
 TEST(SimScenario, ThumbTargetAndTrackingEndAreChecked) {
