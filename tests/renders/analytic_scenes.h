@@ -1,5 +1,6 @@
 // Small analytic scenes for integrator tests: an icosphere and a scene assembled directly
-// from a mesh, one material and lights (no job file, no glTF).
+// from a mesh, one material and lights (no job file, no glTF), and the settings the tests
+// render them with.
 #pragma once
 #include <map>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "bsdf/diffuse_material.h"
 #include "core/environment_light.h"
 #include "core/rect_light.h"
+#include "renders/render_image.h"
 #include "scenes/scene.h"
 
 namespace blanch::testing {
@@ -123,6 +125,22 @@ inline Scene lit_sphere_scene(int width, int height, float environment) {
                                                    Vec2(0.5f, 0.5f), Rgb(20)),
                        std::make_shared<EnvironmentLight>(Rgb(environment))},
                       cam, width, height);
+}
+
+/// A square `res`² render at `spp` samples a pixel and `depth` bounces.
+inline RenderSettings square_settings(int res, int spp, int depth) {
+    RenderSettings rs;
+    rs.width = rs.height = res;
+    rs.spp = spp;
+    rs.max_depth = depth;
+    return rs;
+}
+
+/// Render options that print nothing.
+inline RenderOptions quiet_options() {
+    RenderOptions o;
+    o.quiet = true;
+    return o;
 }
 
 }  // namespace blanch::testing

@@ -11,21 +11,6 @@
 using namespace blanch;
 using namespace blanch::testing;
 
-namespace {
-RenderSettings settings(int res, int spp, int depth) {
-    RenderSettings rs;
-    rs.width = rs.height = res;
-    rs.spp = spp;
-    rs.max_depth = depth;
-    return rs;
-}
-RenderOptions quiet() {
-    RenderOptions o;
-    o.quiet = true;
-    return o;
-}
-}  // namespace
-
 // A white Lambert object inside a uniform environment is invisible: every path carries
 // exactly the environment's radiance back, whatever the number of bounces. (On a convex
 // sphere that is one bounce; OpenSphereFurnaceNeedsManyBounces below has many.)
@@ -33,7 +18,7 @@ TEST(Furnace, WhiteLambertSphereReturnsEnvironmentRadiance) {
     Rgb env(0.7f, 0.7f, 0.7f);
     Scene s = make_scene(icosphere({0, 0, 0}, 1, 4), Rgb(1.0f),
                          {std::make_shared<EnvironmentLight>(env)}, looking_at_origin(), 32, 32);
-    RenderResult r = render_image(s, settings(32, 256, 64), quiet());
+    RenderResult r = render_image(s, square_settings(32, 256, 64), quiet_options());
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean_covered(r.film, c), env[c], 0.01 * env[c]);
     EXPECT_EQ(r.stats.invalid_samples, 0u);
     EXPECT_EQ(r.stats.refused_rays, 0u);
@@ -45,7 +30,7 @@ TEST(Furnace, GreyConvexSphereReflectsAlbedoTimesEnvironment) {
     Rgb albedo(0.5f, 0.25f, 0.75f);
     Scene s = make_scene(icosphere({0, 0, 0}, 1, 4), albedo,
                          {std::make_shared<EnvironmentLight>(env)}, looking_at_origin(), 32, 32);
-    RenderResult r = render_image(s, settings(32, 256, 8), quiet());
+    RenderResult r = render_image(s, square_settings(32, 256, 8), quiet_options());
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean_covered(r.film, c), albedo[c], 0.01 * albedo[c]);
 }
 
@@ -64,7 +49,7 @@ TEST(Furnace, InteriorOfGreySphereLitByCentralLampMatchesAnalyticInterreflection
     cam.fov_deg = 40;
     Scene s = make_scene(icosphere({0, 0, 0}, R, 5), Rgb(rho),
                          {std::make_shared<SphereLight>(Vec3(0), r, Ls)}, cam, 24, 24);
-    RenderResult res = render_image(s, settings(24, 512, 256), quiet());
+    RenderResult res = render_image(s, square_settings(24, 512, 256), quiet_options());
     float k = (r / R) * (r / R);
     double expected = rho * Ls.x * k / (1 - rho);
     EXPECT_NEAR(mean_covered(res.film, 1), expected, 0.01 * expected);
@@ -80,7 +65,7 @@ TEST(Furnace, PointLightOnLambertSphereGivesInverseSquareRadiance) {
     cam.fov_deg = 1.0f;  // only the sphere's pole at (0, 0, 1), where d = 2 and cos = 1
     Scene s = make_scene(icosphere({0, 0, 0}, 1, 5), Rgb(rho),
                          {std::make_shared<PointLight>(Vec3(0, 0, 3), Rgb(I))}, cam, 8, 8);
-    RenderResult r = render_image(s, settings(8, 16, 4), quiet());
+    RenderResult r = render_image(s, square_settings(8, 16, 4), quiet_options());
     double expected = rho / kPi * I / 4.0;
     EXPECT_NEAR(mean_covered(r.film, 0), expected, 0.01 * expected);
 }
@@ -156,7 +141,8 @@ TEST(Furnace, OpenSphereFurnaceNeedsManyBounces) {
     for (int depth : {1, 2, 256}) {
         Scene s = make_scene(mesh, Rgb(1.0f), {std::make_shared<EnvironmentLight>(env)},
                              into_the_hole(), 24, 24);
-        RenderResult r = render_image(s, settings(24, depth == 256 ? 128 : 32, depth), quiet());
+        RenderResult r =
+            render_image(s, square_settings(24, depth == 256 ? 128 : 32, depth), quiet_options());
         double expected = depth == 256 ? 1.0 : 1 - std::pow(1 - f, depth);
         double got = mean_covered(r.film, 1);
         std::printf("  max depth %3d: %.4f (expected %.4f)\n", depth, got, expected);
@@ -184,7 +170,7 @@ TEST(Furnace, WhiteCoatedSphereIsBoundedByTheEnvironment) {
             with_coat(make_scene(icosphere({0, 0, 0}, 1, 4), Rgb(1.0f),
                                  {std::make_shared<EnvironmentLight>(env)}, far_view(), 32, 32),
                       Rgb(1.0f), roughness, ior);
-        RenderResult r = render_image(s, settings(32, 256, 8), quiet());
+        RenderResult r = render_image(s, square_settings(32, 256, 8), quiet_options());
         for (int c = 0; c < 3; ++c) {
             double got = mean_covered(r.film, c);
             std::printf("  white coat r %.2f: channel %d %.4f (bounds %.4f .. 1)\n", roughness, c,
@@ -197,7 +183,7 @@ TEST(Furnace, WhiteCoatedSphereIsBoundedByTheEnvironment) {
     Scene s = with_coat(make_scene(mesh, Rgb(1.0f), {std::make_shared<EnvironmentLight>(env)},
                                    into_the_hole(), 24, 24),
                         Rgb(1.0f), 0.05f, ior);
-    RenderResult r = render_image(s, settings(24, 128, 256), quiet());
+    RenderResult r = render_image(s, square_settings(24, 128, 256), quiet_options());
     double got = mean_covered(r.film, 1);
     std::printf("  open sphere, white coat r 0.05: %.4f\n", got);
     EXPECT_LE(got, 1.01);

@@ -22,18 +22,9 @@ using namespace blanch::testing;
 namespace {
 
 RenderSettings spectral(int res, int spp, int depth, bool on = true) {
-    RenderSettings rs;
-    rs.width = rs.height = res;
-    rs.spp = spp;
-    rs.max_depth = depth;
+    RenderSettings rs = square_settings(res, spp, depth);
     rs.integrator.spectral = on;
     return rs;
-}
-
-RenderOptions quiet() {
-    RenderOptions o;
-    o.quiet = true;
-    return o;
 }
 
 }  // namespace
@@ -42,7 +33,7 @@ TEST(SpectralRender, WhiteFurnaceReadsTheEnvironment) {
     Rgb env(0.7f);
     Scene s = make_scene(icosphere({0, 0, 0}, 1, 4), Rgb(1.0f),
                          {std::make_shared<EnvironmentLight>(env)}, looking_at_origin(), 32, 32);
-    RenderResult r = render_image(s, spectral(32, 256, 64), quiet());
+    RenderResult r = render_image(s, spectral(32, 256, 64), quiet_options());
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean_covered(r.film, c), env[c], 0.01 * env[c]);
     EXPECT_EQ(r.stats.invalid_samples, 0u);
     std::cout << "spectral white furnace / environment: " << mean_covered(r.film, 0) / env.x << " "
@@ -54,7 +45,7 @@ TEST(SpectralRender, ConvexColouredSphereReadsItsAlbedo) {
     Scene s =
         make_scene(icosphere({0, 0, 0}, 1, 4), albedo,
                    {std::make_shared<EnvironmentLight>(Rgb(1.0f))}, looking_at_origin(), 32, 32);
-    RenderResult r = render_image(s, spectral(32, 256, 8), quiet());
+    RenderResult r = render_image(s, spectral(32, 256, 8), quiet_options());
     for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(mean_covered(r.film, c), albedo[c], 0.02 * albedo[c]) << "channel " << c;
 }
@@ -65,8 +56,8 @@ TEST(SpectralRender, LampOverAFloorAgreesWithRgbMode) {
     auto lamp = std::make_shared<SphereLight>(Vec3(0, 2.5f, 0.5f), 0.3f, Rgb(60.0f));
     Scene a = make_scene(closed_box({-3, -3, -1.2f}, {3, 3, -1}), Rgb(0.6f), {lamp},
                          looking_at_origin(), 24, 24);
-    RenderResult rgb = render_image(a, spectral(24, 256, 4, false), quiet());
-    RenderResult spec = render_image(a, spectral(24, 256, 4), quiet());
+    RenderResult rgb = render_image(a, spectral(24, 256, 4, false), quiet_options());
+    RenderResult spec = render_image(a, spectral(24, 256, 4), quiet_options());
     for (int c = 0; c < 3; ++c) {
         double m_rgb = mean_covered(rgb.film, c), m_spec = mean_covered(spec.film, c);
         EXPECT_GT(m_rgb, 0.01);
