@@ -139,8 +139,9 @@ void expect_cli_refused(const std::string& gltf, const std::string& words) {
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_EQ(r.err.rfind("blanch: error: " + gltf + ": ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
-    EXPECT_LT(r.cpu_seconds,
-              blanch::testing::cpu_budget(1.0));  // CPU, not wall: the test machine may be loaded
+    EXPECT_LT(
+        r.cpu_seconds,
+        blanch::testing::refusal_cpu_budget());  // CPU, not wall: the test machine may be loaded
 }
 
 }  // namespace

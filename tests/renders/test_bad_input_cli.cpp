@@ -22,7 +22,7 @@ TEST(BadCli, NegativeSppSeedAndThreadsAreRefused) {
         EXPECT_NE(r.err.find(std::string(args).substr(0, std::string(args).find(' '))),
                   std::string::npos)
             << args << ": " << r.err;
-        EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0)) << args;
+        EXPECT_LT(r.cpu_seconds, blanch::testing::refusal_cpu_budget()) << args;
     }
 }
 
@@ -33,7 +33,7 @@ TEST(BadCli, HugeSynthSizeIsRefusedBeforeAllocating) {
         EXPECT_EQ(r.code, 2) << size << ": " << r.err;
         EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
         EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
-        EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0)) << size;
+        EXPECT_LT(r.cpu_seconds, blanch::testing::refusal_cpu_budget()) << size;
     }
     EXPECT_FALSE(fs::exists(dir + "/forces.csv"));
 }

@@ -77,5 +77,5 @@ TEST(BadJob, CliSaysFileAndLineInUnderASecond) {
     auto r = blanch::testing::run_blanch("info " + job.string());
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_EQ(r.err, "blanch: error: " + job.string() + ":2: number out of range: 1e999\n");
-    EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0));
+    EXPECT_LT(r.cpu_seconds, blanch::testing::refusal_cpu_budget());
 }

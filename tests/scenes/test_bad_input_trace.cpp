@@ -64,7 +64,7 @@ TEST(BadTrace, CliDryRunRefusesTheSpanInUnderASecond) {
               std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find("--max-frames"), std::string::npos) << r.err;
-    EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0));
+    EXPECT_LT(r.cpu_seconds, blanch::testing::refusal_cpu_budget());
     // A user who means it raises the limit (and the dry run counts the frames).
     fs::path small = write_file("ten.csv", "time_s,index\n0,1\n1,1\n");
     r = blanch::testing::run_blanch("trace --dry-run --max-frames 20 --log " + small.string() +

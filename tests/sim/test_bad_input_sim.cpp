@@ -92,7 +92,7 @@ TEST(SimSchedule, HugeDurationOrRateIsRefusedBeforeRunning) {
         auto r = testing::run_blanch(std::string("simulate -q ") + args + " -o " + log.string());
         EXPECT_EQ(r.code, 2) << args << ": " << r.err;
         EXPECT_NE(r.err.find("grip-ramp.json: the simulation needs"), std::string::npos) << r.err;
-        EXPECT_LT(r.cpu_seconds, blanch::testing::cpu_budget(1.0)) << args;
+        EXPECT_LT(r.cpu_seconds, blanch::testing::refusal_cpu_budget()) << args;
     }
     // The limit is the user's to raise: one more step than allowed is refused, exactly enough
     // is accepted.

@@ -8,7 +8,6 @@
 #include <fstream>
 
 #include "support/cli_run.h"
-#include "support/cpu_budget.h"
 #include "support/scratch_dir.h"
 
 namespace blanch {
