@@ -12,6 +12,8 @@
 // diffuse light for the similarity-reduced single-scattering albedo α' = σs (1 − g) /
 // (σs (1 − g) + σa): the A whose d'Eon fit α(A) (bsdf/albedo_inversion.h) is α'.
 #pragma once
+#include <memory>
+
 #include "bsdf/albedo_inversion.h"
 #include "bsdf/material.h"
 #include "bsdf/subsurface_lobes.h"
@@ -39,7 +41,10 @@ inline float diffuse_albedo_deon(float alpha) {
 
 class MediumMaterial final : public Material {
   public:
-    explicit MediumMaterial(const MediumParams& p) {
+    explicit MediumMaterial(const MediumParams& p)
+        : interface_(
+              std::make_shared<InterfaceAlbedo>(InterfaceAlbedo::compute(p.roughness, p.ior))) {
+        entry_.interface_albedo = interface_.get();
         entry_.roughness = p.roughness;
         entry_.eta = p.ior;
         entry_.coefficients_given = true;
@@ -64,6 +69,7 @@ class MediumMaterial final : public Material {
     const SubsurfaceEntryBxDF& entry() const { return entry_; }
 
   private:
+    std::shared_ptr<const InterfaceAlbedo> interface_;  // the exact walk's boundary compensation
     SubsurfaceEntryBxDF entry_;
 };
 

@@ -73,6 +73,7 @@ BxDF SkinMaterial::bxdf(const SurfaceHit& hit) const {
                               p_.calibration == SkinCalibration::Photo};
         e.broad_roughness = p_.broad_roughness;
         e.broad_weight = broad_weight;
+        e.interface_albedo = (nail ? nail_interface_ : interface_).get();
         return e;
     }
     return CoatedDiffuseBxDF{inner, roughness, ior, p_.broad_roughness, broad_weight};

@@ -93,7 +93,14 @@ class SkinMaterial final : public Material {
           p_(p),
           calibration_(CoatCalibration::create(
               CoatSpecular::from_roughness(p.roughness, p.broad_roughness, p.broad_weight), p.ior)),
-          nail_calibration_(CoatCalibration::create(p.nail_roughness, p.nail_ior)) {}
+          nail_calibration_(CoatCalibration::create(p.nail_roughness, p.nail_ior)) {
+        if (p.mode == SkinMode::Subsurface) {  // for the exact walk's boundary
+            interface_ =
+                std::make_shared<InterfaceAlbedo>(InterfaceAlbedo::compute(p.roughness, p.ior));
+            nail_interface_ = std::make_shared<InterfaceAlbedo>(
+                InterfaceAlbedo::compute(p.nail_roughness, p.nail_ior));
+        }
+    }
 
     SkinSample evaluate(Vec2 uv) const;
     /// The albedo the mode shades with: base for naive, the Figure 10 albedo otherwise.
@@ -123,6 +130,7 @@ class SkinMaterial final : public Material {
     SkinParams p_;
     CoatCalibration calibration_;
     CoatCalibration nail_calibration_;
+    std::shared_ptr<const InterfaceAlbedo> interface_, nail_interface_;
 };
 
 }  // namespace blanch

@@ -32,17 +32,25 @@
 #include "bsdf/coat_lobe.h"
 #include "bsdf/dielectric_transmission.h"
 #include "bsdf/fresnel.h"
+#include "bsdf/interface_albedo.h"
 #include "bsdf/microfacet.h"
 #include "core/sampling.h"
 
 namespace blanch {
 
-/// The interface's sample as a BSDFSample (flags from the branch and smoothness).
-inline std::optional<BSDFSample> to_bsdf_sample(const std::optional<InterfaceSample>& s) {
+/// The interface's sample as a BSDFSample (flags from the branch and smoothness), its weight
+/// times `compensation` (bsdf/interface_albedo.h).
+inline std::optional<BSDFSample> to_bsdf_sample(const std::optional<InterfaceSample>& s,
+                                                float compensation = 1) {
     if (!s) return std::nullopt;
     BxDFFlags kind = s->refracted ? BxDFFlags::Transmission : BxDFFlags::Reflection;
-    return BSDFSample{s->wi, Rgb(s->weight), s->pdf,
+    return BSDFSample{s->wi, Rgb(s->weight * compensation), s->pdf,
                       kind | (s->smooth ? BxDFFlags::Specular : BxDFFlags::Glossy)};
+}
+
+/// The energy compensation 1 / E(μo) of a rough interface, 1 without a table (or smooth).
+inline float interface_compensation(const InterfaceAlbedo* table, Vec3 wo) {
+    return table ? table->compensation(wo) : 1.0f;
 }
 
 /// The rough interface's sampling density (sample_interface) of wi from wo, either branch.
@@ -74,10 +82,16 @@ struct SubsurfaceEntryBxDF {
     // The coat's second, broader specular lobe (bsdf/coat_lobe.h); weight 0: one lobe.
     float broad_roughness = 1.0f;
     float broad_weight = 0.0f;
+    // The exact boundary's energy compensation for this roughness and eta (owned by the
+    // material; null: none): the refracting entry's lobe and the walk's interface divide by
+    // their single-scattering albedo (bsdf/interface_albedo.h).
+    const InterfaceAlbedo* interface_albedo = nullptr;
 
     /// Only the coat reflects at the entry point; light below the surface is not reflected.
     Rgb eval(Vec3 wo, Vec3 wi) const {
         if (!(wo.z > 0 && wi.z > 0) || delta()) return Rgb(0.0f);
+        if (refract_at_entry)
+            return Rgb(coat(wo, wi) * interface_compensation(interface_albedo, wo));
         return Rgb(coat(wo, wi));
     }
     std::optional<BSDFSample> sample(Vec3 wo, float u1, Vec2 u2) const {
@@ -111,7 +125,8 @@ struct SubsurfaceEntryBxDF {
   private:
     bool delta() const { return refract_at_entry && is_smooth_interface(roughness); }
     std::optional<BSDFSample> interface_sample(Vec3 wo, float u1, Vec2 u2) const {
-        return to_bsdf_sample(sample_interface(roughness, eta, wo, u1, u2));
+        return to_bsdf_sample(sample_interface(roughness, eta, wo, u1, u2),
+                              interface_compensation(interface_albedo, wo));
     }
 
     GGX ggx() const { return GGX{GGX::alpha_from_roughness(roughness)}; }
@@ -157,16 +172,19 @@ struct SubsurfaceExitBxDF {
 struct RefractiveExitBxDF {
     float roughness = 0.45f;
     float eta = 1.4f;
-    Rgb albedo{0.8f};  // for the albedo AOV only
+    Rgb albedo{0.8f};                                   // for the albedo AOV only
+    const InterfaceAlbedo* interface_albedo = nullptr;  // energy compensation; null: none
 
     Rgb eval(Vec3 wo, Vec3 wi) const {
         if (is_smooth_interface(roughness)) return Rgb(0.0f);
-        if (wo.z * wi.z > 0) return Rgb(rough_interface_reflection(ggx(), eta, wo, wi));
-        return Rgb(rough_transmission(ggx(), eta, wo, wi));
+        const float c = interface_compensation(interface_albedo, wo);
+        if (wo.z * wi.z > 0) return Rgb(c * rough_interface_reflection(ggx(), eta, wo, wi));
+        return Rgb(c * rough_transmission(ggx(), eta, wo, wi));
     }
     std::optional<BSDFSample> sample(Vec3 wo, float u1, Vec2 u2) const {
         if (!(wo.z < 0)) return std::nullopt;
-        return to_bsdf_sample(sample_interface(roughness, eta, wo, u1, u2));
+        return to_bsdf_sample(sample_interface(roughness, eta, wo, u1, u2),
+                              interface_compensation(interface_albedo, wo));
     }
     float pdf(Vec3 wo, Vec3 wi) const {
         if (!(wo.z < 0) || is_smooth_interface(roughness)) return 0.0f;

@@ -105,6 +105,7 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
     }
     medium.eta = entry.eta;
     medium.roughness = entry.roughness;
+    medium.interface_albedo = entry.interface_albedo;
     // Exact boundary: next event estimation at every surface hit of the walk, through the
     // interface (the walk's own sampling of it continues the path).
     struct BoundaryLight final : WalkBoundaryLight {

@@ -140,6 +140,7 @@ struct WalkConstants {
     Vec3 lo, hi;    // beyond these bounds the walk has found a hole: it would never come back
     bool exact = false, smooth = false;
     float eta = 1, roughness = 0;
+    const InterfaceAlbedo* interface_albedo = nullptr;
 };
 
 WalkConstants walk_constants(const EmbreeScene& scene, const WalkEntry& entry,
@@ -189,6 +190,7 @@ WalkConstants walk_constants(const EmbreeScene& scene, const WalkEntry& entry,
     k.exact = settings.boundary == WalkBoundary::Exact;
     k.eta = medium.eta;
     k.roughness = medium.roughness;
+    k.interface_albedo = medium.interface_albedo;
     k.smooth = is_smooth_interface(medium.roughness);
     return k;
 }
@@ -312,7 +314,8 @@ bool refracts_out(const WalkConstants& k, WalkState& s, WalkResult& r, WalkRando
     if (!(dot(s.w, r.ns) > 0)) r.ns = r.ng;
     const Frame frame = Frame::from_normal(r.ns);
     const Vec3 wo = frame.to_local(-s.w);  // below the interface: wo.z < 0
-    const RefractiveExitBxDF interface { k.roughness, k.eta };
+    RefractiveExitBxDF interface { k.roughness, k.eta };
+    interface.interface_albedo = k.interface_albedo;
     float u1 = rng.next(), u0 = rng.next();
     Vec2 u2(u0, rng.next());
     if (light && !k.smooth) {

@@ -69,6 +69,8 @@ struct WalkMedium {
     float g = 0;           // Henyey–Greenstein mean cosine; 0 is isotropic
     float eta = 1.0f;      // the medium's index over the outside's (exact walk)
     float roughness = 0;   // the interface's GGX roughness; smooth at 0 (exact walk)
+    // Its energy compensation (bsdf/interface_albedo.h; null: single scattering only).
+    const InterfaceAlbedo* interface_albedo = nullptr;
 };
 
 /// Outcome counters for callers that want to know where energy went (tests, statistics).
