@@ -23,7 +23,7 @@ namespace blanch {
 
 struct RegressionParams {
     int patch_radius = 3;                  // F of the NL-means weights
-    int window_radius = 5;                 // R of the regression window
+    int window_radius = 7;                 // R of the regression window
     int stride = 2;                        // centres every `stride` pixels in x and y
     float variance_scale = 2.0f;           // guide variance multiplier (halves: 2 x the mean's)
     std::vector<float> ks = {0.5f, 1.0f};  // bandwidths: one output per k

@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "core/outlier_spread.h"
+
 namespace blanch {
 
 PlanarImage half_buffer_variance(const PlanarImage& a, const PlanarImage& b, int r) {
@@ -31,13 +33,23 @@ PlanarImage half_buffer_variance(const PlanarImage& a, const PlanarImage& b, int
     return out;
 }
 
-PlanarImage nfor_denoise(const NforInput& in, const NforSettings& s) {
-    const PlanarImage &A = in.color[0], &B = in.color[1];
-    const int w = A.width, h = A.height;
+PlanarImage nfor_denoise(const NforInput& input, const NforSettings& s) {
+    const int w = input.color[0].width, h = input.color[0].height;
     auto same_size = [&](const PlanarImage& p) { return p.width == w && p.height == h; };
-    if (A.channels != 3 || B.channels != 3 || !same_size(B) || !same_size(in.features[0]) ||
-        !same_size(in.features[1]) || in.features[0].channels != in.features[1].channels)
+    if (input.color[0].channels != 3 || input.color[1].channels != 3 ||
+        !same_size(input.color[1]) || !same_size(input.features[0]) ||
+        !same_size(input.features[1]) || input.features[0].channels != input.features[1].channels)
         throw std::invalid_argument("nfor_denoise: the half buffers do not match");
+
+    // 0. Each half's outliers split off against the other half's values.
+    PlanarImage A = input.color[0], B = input.color[1], excess;
+    if (s.spread_outliers) {
+        excess = split_outliers(A, input.color[1], s.outliers.margin);
+        const PlanarImage excess_b = split_outliers(B, input.color[0], s.outliers.margin);
+        for (size_t i = 0; i < excess.data.size(); ++i)
+            excess.data[i] = 0.5f * (excess.data[i] + excess_b.data[i]);
+    }
+    const NforInput& in = input;
     const size_t n = A.pixel_count();
 
     // 1. Variances of the means.
@@ -92,6 +104,11 @@ PlanarImage nfor_denoise(const NforInput& in, const NforSettings& s) {
                      (fit_a[size_t(k)].plane(c)[i] + fit_b[size_t(k)].plane(c)[i]);
             out.plane(c)[i] = v;
         }
+    // 6. The outliers' excess spread around them, guided by the denoised image.
+    if (s.spread_outliers) {
+        const PlanarImage spread = spread_outliers(excess, out, s.outliers);
+        for (size_t i = 0; i < out.data.size(); ++i) out.data[i] += spread.data[i];
+    }
     return out;
 }
 

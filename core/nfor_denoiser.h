@@ -3,6 +3,8 @@
 // Denoising Monte Carlo Renderings"; the structure of tungsten's src/denoiser/denoiser.cpp).
 // Its input is the image as two independent half buffers (the even and the odd samples) of
 // colour and of features (albedo, normal, depth, and the skin's shader albedo and dq):
+//   0. each half's sparse outliers (fireflies) split off against the other half
+//      (core/outlier_spread.h), to be spread around them at the end (step 6);
 //   1. per-pixel variances of each mean from the halves: box_r((A - B)^2) / 4;
 //   2. features cross-prefiltered: half A's features by NL-means with weights from half B's
 //      (F 3, R 5, k 0.5), and the other way round (section 5.1);
@@ -13,16 +15,20 @@
 //   4. each bandwidth's MSE estimated per pixel against the other half (section 5.3):
 //      ((B - fA)^2 - 2 var + (A - fB)^2 - 2 var) / 2 - (fA - fB)^2 / 4, NL-means filtered;
 //   5. per pixel and channel the bandwidth of least MSE, the 0/1 selection maps NL-means
-//      filtered, and the halves' fits blended by them and averaged.
-// The paper's second pass (section 5.4) is left out: it doubles the cost for a small gain.
-// Windows are smaller than the paper's (regression R 5 with centres every 2 pixels, MSE and
-// selection filters R 5) so that a 512^2 image takes seconds (docs/performance.md).
+//      filtered, and the halves' fits blended by them and averaged;
+//   6. the outliers' excess added back, spread over the pixels around each that the result
+//      shows alike (the image's sum is kept).
+// The paper's second pass (section 5.4) is left out: on the hand renders it raised the error
+// (its guide, the first pass' result, has so small a variance that the weights keep about
+// one pixel; docs/performance.md). Windows are smaller than the paper's (regression R 7 with
+// centres every 2 pixels, MSE and selection filters R 5) so that a 512^2 image takes seconds.
 //
 // Deterministic for any thread count (core/nl_means.h, core/feature_regression.h).
 #pragma once
 
 #include "core/feature_regression.h"
 #include "core/nl_means.h"
+#include "core/outlier_spread.h"
 #include "core/planar_image.h"
 
 namespace blanch {
@@ -32,6 +38,8 @@ struct NforSettings {
     NlMeansParams feature_prefilter{3, 3, 0.5f, 2.0f};  // step 2 (halves: variance x 2)
     RegressionParams regression;                        // step 3
     NlMeansParams selection_filter{1, 5, 1.0f, 1.0f};   // steps 4 and 5
+    bool spread_outliers = true;                        // steps 0 and 6
+    OutlierParams outliers;
 };
 
 /// The two halves of a render: colour (3 channels) and features (any channels, the same in

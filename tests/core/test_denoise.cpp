@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/film_denoise.h"
 #include "core/nfor_denoiser.h"
+#include "core/outlier_spread.h"
 
 using namespace blanch;
 
@@ -257,4 +258,70 @@ TEST(Denoise, AFilmKeepsItsRawBeautyAsTheNoisyLayer) {
     const Image twice = denoise_film(once);
     EXPECT_EQ(twice.channels, once.channels);
     EXPECT_EQ(twice.pixels, once.pixels);
+}
+
+TEST(Denoise, AFireflyIsSpreadAndItsEnergyKept) {
+    // A flat 0.3 with mild noise, and in half A sixteen isolated spikes of +8 (a rare path of
+    // high weight): each raises the image's mean over the halves by 4 at its pixel.
+    const float value = 0.3f, spike = 8.0f;
+    const Truth t =
+        make_truth([&](int, int, float* rgb, float*) { rgb[0] = rgb[1] = rgb[2] = value; });
+    NforInput in = noisy_halves(t, 0.05f, 23);
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+            for (int c = 0; c < 3; ++c) in.color[0].at(8 + 16 * i, 8 + 16 * j, c) += spike;
+    const PlanarImage raw = mean_of_halves(in), out = nfor_denoise(in);
+    for (int c = 0; c < 3; ++c) {
+        // The spikes' energy (4 % of the image's) is kept: clamping them would lose it.
+        double sum_raw = 0, sum_out = 0;
+        for (size_t i = 0; i < raw.pixel_count(); ++i) {
+            sum_raw += raw.plane(c)[i];
+            sum_out += out.plane(c)[i];
+        }
+        EXPECT_NEAR(sum_out / sum_raw, 1.0, 0.005) << "channel " << c;
+        // ... and spread: no spike pixel keeps a tenth of its excess.
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 4; ++i)
+                EXPECT_LT(out.at(8 + 16 * i, 8 + 16 * j, c), value + 0.1f * spike / 2)
+                    << "spike " << i << "," << j << " channel " << c;
+    }
+}
+
+TEST(OutlierSpread, KeepsTheSumAndStaysOnTheSideItsGuideShows) {
+    // The guide: 0.2 left of column 32, 0.8 right of it. An excess of 1 at (30, 32), two
+    // pixels left of the edge, within the spread's reach of the right side.
+    PlanarImage guide(kSize, kSize, 1), excess(kSize, kSize, 1);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) guide.at(x, y, 0) = x < 32 ? 0.2f : 0.8f;
+    excess.at(30, 32, 0) = 1.0f;
+    const PlanarImage out = spread_outliers(excess, guide, OutlierParams{});
+    double total = 0, right = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            total += out.at(x, y, 0);
+            if (x >= 32) right += out.at(x, y, 0);
+        }
+    EXPECT_NEAR(total, 1.0, 1e-5);
+    EXPECT_LT(right, 0.01);
+    EXPECT_LT(out.at(30, 32, 0), 0.1);  // spread, not left in place
+}
+
+TEST(OutlierSpread, ASplitTakesOnlyWhatExceedsTheOtherHalf) {
+    // Half A: 0.5 everywhere, 3 at one pixel; half B: 0.5 everywhere, 0.6 next to it. Only A's
+    // excess over (1 + margin) x 0.6 (the 3x3 maximum of B) is split off.
+    PlanarImage a(8, 8, 1), b(8, 8, 1);
+    std::fill(a.data.begin(), a.data.end(), 0.5f);
+    std::fill(b.data.begin(), b.data.end(), 0.5f);
+    a.at(4, 4, 0) = 3.0f;
+    b.at(5, 4, 0) = 0.6f;
+    const float margin = 0.1f;
+    const PlanarImage excess = split_outliers(a, b, margin);
+    EXPECT_FLOAT_EQ(a.at(4, 4, 0), 0.66f);
+    EXPECT_FLOAT_EQ(excess.at(4, 4, 0), 3.0f - 0.66f);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            if (x != 4 || y != 4) {
+                EXPECT_EQ(excess.at(x, y, 0), 0.0f) << x << "," << y;
+                EXPECT_EQ(a.at(x, y, 0), 0.5f);
+            }
 }
