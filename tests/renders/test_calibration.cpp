@@ -7,10 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "analytic_scenes.h"
+#include "bsdf/albedo_inversion.h"
+#include "bsdf/interface_albedo.h"
 #include "bsdf/skin_material.h"
 #include "bsdf/slab_calibration.h"
 #include "core/atomic_file.h"
+#include "core/hash.h"
 #include "core/point_light.h"
+#include "core/sampling.h"
 #include "renders/render_image.h"
 #include "scenes/job.h"
 #include "scenes/scene.h"
@@ -24,7 +28,7 @@ using namespace blanch::testing;
 namespace {
 
 struct SlabRender {
-    Rgb mean;
+    Rgb mean, se;  // over the pixels (each an independent estimate), and its standard error
     uint64_t invalid = 0;
 };
 
@@ -33,7 +37,8 @@ struct SlabRender {
 // slab must be thick against the diffusion length: for a pale red (inner albedo 0.95, mean
 // free path 1 mm) that is ~25 mm, and a 4 cm slab transmits enough to read 1.7 % bright.
 SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, int spp,
-                       WalkBoundary boundary = WalkBoundary::Fast, float roughness = -1) {
+                       WalkBoundary boundary = WalkBoundary::Fast, float roughness = -1,
+                       float fov_deg = 10) {
     auto tex = std::make_shared<SkinTextures>();
     auto img = std::make_shared<Image>(1, 1, 3);
     img->set_rgb(0, 0, colour);
@@ -49,7 +54,7 @@ SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, i
     cam.at = Vec3(0, 0, 0);
     cam.from = Vec3(0, std::cos(0.61f), std::sin(0.61f)) * 0.5f;
     cam.up = Vec3(0, 1, 0);
-    cam.fov_deg = 10;
+    cam.fov_deg = fov_deg;
     Scene s = make_scene(closed_box({-0.2f, -0.2f, -0.2f}, {0.2f, 0.0f, 0.2f}), Rgb(0.5f),
                          {std::make_shared<EnvironmentLight>(Rgb(1.0f))}, cam, 16, 16);
     s.materials[0] = std::make_unique<SkinMaterial>(tex, FingerCoefficients{}, p);
@@ -62,7 +67,17 @@ SlabRender render_slab(Rgb colour, SkinMode mode, SkinCalibration calibration, i
     o.quiet = true;
     RenderResult r = render_image(s, rs, o);
     SlabRender out;
-    for (int c = 0; c < 3; ++c) out.mean[c] = float(mean_covered(r.film, c));
+    const Image& f = r.film;
+    const size_t n = size_t(f.width) * f.height;
+    for (int c = 0; c < 3; ++c) {
+        out.mean[c] = float(mean_covered(r.film, c));
+        double m = 0, m2 = 0;
+        for (size_t px = 0; px < n; ++px) {
+            double v = f.pixels[px * f.channels + c];
+            m += v / double(n), m2 += v * v / double(n);
+        }
+        out.se[c] = float(std::sqrt(std::max(0.0, m2 - m * m) / double(n - 1)));
+    }
     out.invalid = r.stats.invalid_samples;
     return out;
 }
@@ -192,25 +207,114 @@ TEST(Calibration, SubsurfaceAndShaderModesAgreeOnAThickSlab) {
     }
 }
 
-// The exact walk (real boundary reflection) and the fast one (internal reflection folded into
-// the exit lobe) on a thick slab in a white furnace, where the fast walk's semi-infinite
-// assumption holds: they should agree within 1 %.
-// Disabled: they do not (docs/rendering.md, "Exact and fast on a thick slab"): the exact walk
-// reads 15 % darker at the skin's roughness and 1-10 % darker with a smooth coat. It prints the
-// table; run it with --gtest_also_run_disabled_tests.
-TEST(Calibration, DISABLED_ExactAndFastWalksAgreeOnAThickSlab) {
-    for (float roughness : {0.45f, 0.2f, 0.0f})
-        for (Rgb colour : {kSkin, kPale}) {
-            SlabRender fast = render_slab(colour, SkinMode::Subsurface, SkinCalibration::Photo, 256,
-                                          WalkBoundary::Fast, roughness);
-            SlabRender exact = render_slab(colour, SkinMode::Subsurface, SkinCalibration::Photo,
-                                           256, WalkBoundary::Exact, roughness);
-            Rgb ratio(exact.mean.x / fast.mean.x, exact.mean.y / fast.mean.y,
-                      exact.mean.z / fast.mean.z);
-            std::printf("roughness %.2f, colour %.2f %.2f %.2f: exact / fast %.4f %.4f %.4f\n",
-                        roughness, colour.x, colour.y, colour.z, ratio.x, ratio.y, ratio.z);
-            for (int c = 0; c < 3; ++c) EXPECT_NEAR(ratio[c], 1.0f, 0.01f) << "channel " << c;
+namespace {
+
+// An independent reference for the thick slab seen at 35° in a white furnace: photons in the
+// depth coordinate of a half-space (no mesh, no guiding, no MIS, no roulette), analog
+// isotropic scattering with the walk medium's single-scattering albedo, and the skin's coat as
+// the dielectric interface from either side (bsdf/dielectric_transmission.h's sampler with
+// its energy compensation; tested alone in tests/bsdf/test_interface_albedo.cpp). From the
+// camera side: the coat reflects (the environment, radiance 1) or refracts in; a photon that
+// refracts out scores its interface weight. Returns the directional albedo and its standard
+// error.
+struct Reference {
+    double mean, se;
+};
+Reference half_space_directional_albedo(double view_cos, double alpha, float roughness, float eta,
+                                        int n, uint64_t seed) {
+    const InterfaceAlbedo table = InterfaceAlbedo::compute(roughness, eta);
+    Pcg32 rng(seed);
+    auto u = [&] { return rng.next_float(); };
+    auto cross = [&](Vec3 wo, Vec3* wi, double* w) {  // one interface sample; false if lost
+        float u1 = u(), u0 = u();
+        auto s = sample_interface(roughness, eta, wo, u1, Vec2(u0, u()));
+        if (!s) return false;
+        *w *= s->weight * table.compensation(wo);
+        *wi = s->wi;
+        return true;
+    };
+    double sum = 0, sum2 = 0;
+    const Vec3 view(float(std::sqrt(1 - view_cos * view_cos)), 0, float(view_cos));
+    for (int i = 0; i < n; ++i) {
+        double w = 1;
+        bool out = false;  // left through the interface, toward the environment
+        Vec3 d;            // z: the outward normal
+        if (cross(view, &d, &w)) {
+            out = d.z > 0;     // the coat's reflection
+            double depth = 0;  // below the surface, in mean free paths
+            while (!out) {
+                double step = -std::log(1 - double(u()));
+                if (depth - d.z * step > 0) {  // scatters, or is absorbed
+                    depth -= d.z * step;
+                    if (u() >= alpha) break;
+                    d = sample_uniform_sphere(Vec2(u(), u()));
+                    continue;
+                }
+                depth = 0;  // reaches the surface from inside: reflects or refracts out
+                if (!cross(-d, &d, &w)) break;
+                out = d.z > 0;
+            }
         }
+        const double score = out ? w : 0.0;
+        sum += score, sum2 += score * score;
+    }
+    double m = sum / n;
+    return {m, std::sqrt(std::max(0.0, sum2 / n - m * m) / (n - 1))};
+}
+
+}  // namespace
+
+// The exact walk (real boundary reflection) and the fast one (internal reflection folded into
+// the exit lobe) on a 20 cm slab in a white furnace, seen 35° off its normal through a 2°
+// field, calibrated ("photo") skin under one specular lobe:
+// 1. At the skin's roughness (0.45) and the pale colour, where the fast walk's assumption holds
+//    (light meeting the boundary from inside is diffuse: high albedo, a rough coat), the two
+//    agree within 3 standard errors.
+// 2. Which side is right where they differ: the exact walk matches the independent half-space
+//    simulation above within 3 standard errors at every roughness and colour; the fast walk is
+//    then the approximation, and its error at the skin colour with a smooth coat (up to 10 %
+//    bright) is printed and documented (docs/subsurface.md, "Exact and fast on a thick slab").
+// Catches: the rough interface without energy compensation (exact 15 % dark at 0.45, against
+// the reference and the fast walk), an internal reflection that ends the walk or loses its
+// direction, Fresnel on the wrong side of the interface.
+TEST(Calibration, ExactAndFastWalksAgreeOnAThickSlab) {
+    struct Case {
+        float roughness;
+        Rgb colour;
+        bool agree;  // the fast walk's assumption holds
+    };
+    for (Case k : {Case{0.45f, kPale, true}, Case{0.45f, kSkin, false}, Case{0.0f, kSkin, false}}) {
+        SlabRender fast = render_slab(k.colour, SkinMode::Subsurface, SkinCalibration::Photo, 128,
+                                      WalkBoundary::Fast, k.roughness, 2);
+        SlabRender exact = render_slab(k.colour, SkinMode::Subsurface, SkinCalibration::Photo, 128,
+                                       WalkBoundary::Exact, k.roughness, 2);
+        EXPECT_EQ(exact.invalid, 0u);
+        // The walk medium the integrator builds: the coat inversion's inner albedo, then d'Eon's
+        // single-scattering albedo (thick: no thin-part correction).
+        SkinParams p;
+        p.mode = SkinMode::Subsurface;
+        p.roughness = k.roughness;
+        p.broad_weight = 0;
+        const Rgb inner = SkinMaterial(std::make_shared<SkinTextures>(), FingerCoefficients{}, p)
+                              .inner_albedo(k.colour);
+        for (int c = 0; c < 3; ++c) {
+            const Reference ref = half_space_directional_albedo(
+                std::cos(0.61), single_scattering_albedo_deon(inner[c]), k.roughness, p.ior, 60000,
+                101 + uint64_t(c));
+            const double se_ref = std::hypot(exact.se[c], ref.se);
+            const double se_fast = std::hypot(exact.se[c], fast.se[c]);
+            std::printf(
+                "roughness %.2f colour %.2f: exact %.4f, fast %.4f (%+.1f se), "
+                "independent %.4f (%+.1f se)\n",
+                k.roughness, k.colour[c], exact.mean[c], fast.mean[c],
+                (fast.mean[c] - exact.mean[c]) / se_fast, ref.mean,
+                (ref.mean - exact.mean[c]) / se_ref);
+            EXPECT_NEAR(exact.mean[c], ref.mean, 3 * se_ref) << "channel " << c;
+            if (k.agree) {
+                EXPECT_NEAR(fast.mean[c], exact.mean[c], 3 * se_fast) << "channel " << c;
+            }
+        }
+    }
 }
 
 // The acceptance measure on the default skin job: no lights, a uniform environment of
