@@ -61,6 +61,24 @@ def render(a, spp, seed, out, denoise):
     return float(m.group(1)), float(d.group(1)) if d else 0.0
 
 
+def cached_reference(a, render, version):
+    """The path of the raw --ref-spp reference of a's job and settings in a.out, rendered by
+    render(a, spp, seed, out, denoise) the first time (keyed by the job, mode, resolution,
+    spp, seed and blanch's version)."""
+    os.makedirs(a.out, exist_ok=True)
+    job_text = open(a.job).read() if a.job else "built-in"
+    key = hashlib.sha1(json.dumps([job_text, a.mode, a.res, a.ref_spp, a.ref_seed,
+                                   version]).encode()).hexdigest()[:12]
+    ref_path = os.path.join(a.out, "ref_%s.exr" % key)
+    if not os.path.exists(ref_path):
+        print("rendering the %d-spp reference (cached as %s)" % (a.ref_spp, ref_path),
+              file=sys.stderr)
+        tmp = ref_path[:-4] + ".tmp.exr"
+        render(a, a.ref_spp, a.ref_seed, tmp, False)
+        os.replace(tmp, ref_path)
+    return ref_path
+
+
 def main():
     ap = argparse.ArgumentParser(prog="denoise_error.py", description=__doc__.split("\n\n")[0])
     ap.add_argument("--job", default=None, help="job file (default: the built-in hand job)")
@@ -76,18 +94,8 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "renders", "out", "denoise_error"))
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
     version = subprocess.run([a.blanch, "--version"], capture_output=True, text=True).stdout
-    job_text = open(a.job).read() if a.job else "built-in"
-    key = hashlib.sha1(json.dumps([job_text, a.mode, a.res, a.ref_spp, a.ref_seed,
-                                   version]).encode()).hexdigest()[:12]
-    ref_path = os.path.join(a.out, "ref_%s.exr" % key)
-    if not os.path.exists(ref_path):
-        print("rendering the %d-spp reference (cached as %s)" % (a.ref_spp, ref_path),
-              file=sys.stderr)
-        tmp = ref_path[:-4] + ".tmp.exr"
-        render(a, a.ref_spp, a.ref_seed, tmp, False)
-        os.replace(tmp, ref_path)
+    ref_path = cached_reference(a, render, version)
     ref_layers = read_layers(ref_path)
     ref = ref_layers("R", "G", "B")
     hand = ref_layers("A")[..., 0] >= 1.0
