@@ -27,6 +27,15 @@ class Material {
         Rgb a = albedo_estimate(bxdf(hit));
         return {a, a, 0.0f, -1.0f};
     }
+    /// True if the material perturbs the shading normal (bump mapping).
+    virtual bool has_bump() const { return false; }
+    /// The shading normal at this hit (hit.ns bumped), given the triangle's position
+    /// derivatives over uv. Only called on materials with has_bump().
+    virtual Vec3 bump_normal(const SurfaceHit& hit, Vec3 dpdu, Vec3 dpdv) const {
+        (void)dpdu;
+        (void)dpdv;
+        return hit.ns;
+    }
     /// True if bxdf() may return a SubsurfaceEntryBxDF, whose samples below the surface
     /// enter the medium it carries.
     virtual bool has_subsurface() const { return false; }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bsdf/albedo_inversion.h"
+#include "bsdf/bump_mapping.h"
 
 namespace blanch {
 
@@ -77,6 +78,21 @@ BxDF SkinMaterial::bxdf(const SurfaceHit& hit) const {
         return e;
     }
     return CoatedDiffuseBxDF{inner, roughness, ior, p_.broad_roughness, broad_weight};
+}
+
+// Central differences of the height in mm over one texel (half a texel each side: wider
+// differences flatten ridges only 2.4 texels apart to a fifth), in metres per unit of uv.
+Vec3 SkinMaterial::bump_normal(const SurfaceHit& hit, Vec3 dpdu, Vec3 dpdv) const {
+    const Texture& h = tex_->height;
+    const float du = 0.5f / float(h.image().width), dv = 0.5f / float(h.image().height);
+    const float k = p_.bump_scale * 1e-3f;
+    float dhdu =
+        (h.sample(Vec2(hit.uv.x + du, hit.uv.y), 0) - h.sample(Vec2(hit.uv.x - du, hit.uv.y), 0)) *
+        (k / (2 * du));
+    float dhdv =
+        (h.sample(Vec2(hit.uv.x, hit.uv.y + dv), 0) - h.sample(Vec2(hit.uv.x, hit.uv.y - dv), 0)) *
+        (k / (2 * dv));
+    return bumped_normal(hit.ns, dpdu, dpdv, dhdu, dhdv);
 }
 
 MaterialAovs SkinMaterial::aovs(const SurfaceHit& hit) const {

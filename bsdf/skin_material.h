@@ -4,6 +4,7 @@
 //   α = −ln(base) + dq σh, c = clamp(exp(−α), 0, 1), albedo = mix(base, c, stia.a).
 // The coat reflects with two GGX lobes from measured skin (bsdf/skin_specular.h); on the nail
 // plates of the bake's nail mask, with the nail's single glossier lobe and keratin's index.
+// The bake's height map (ridges, creases, pores) bump-maps the shading normal in every mode.
 // Modes:
 //   naive       the base texture only (the paper's baseline in Figure 11);
 //   shader      the Figure 10 albedo on the diffuse base under a rough dielectric coat;
@@ -50,10 +51,11 @@ enum class SkinCalibration {
 /// edge texel instead of reading the opposite edge (a finger chart at u = 1 must not reach
 /// u = 0, the fingertip row of the eigen textures must not reach the knuckle row).
 struct SkinTextures {
-    Texture base;   // linear RGB albedo on the hand's UV atlas (with the zero-force image pasted)
-    Texture stia;   // 4 channels: s, t (into the eigen textures), finger index, alpha
-    Texture eigen;  // 4 channels: U0..U3 over the model image
-    Texture nail;   // 1 channel on the UV atlas: the nail plates (scenes/nail_plate.h); optional
+    Texture base;    // linear RGB albedo on the hand's UV atlas (with the zero-force image pasted)
+    Texture stia;    // 4 channels: s, t (into the eigen textures), finger index, alpha
+    Texture eigen;   // 4 channels: U0..U3 over the model image
+    Texture nail;    // 1 channel on the UV atlas: the nail plates (scenes/nail_plate.h); optional
+    Texture height;  // 1 channel on the UV atlas: the relief in mm (scenes/skin_relief.h); optional
     Rgb sigma_h{0.19f, 0.77f, 0.61f};
 };
 
@@ -73,6 +75,9 @@ struct SkinParams {
     float nail_roughness = 0.2f;
     float nail_ior = 1.55f;
     Rgb mfp_mm{1.0f, 0.35f, 0.2f};
+    // The height map's scale for bump mapping (bsdf/bump_mapping.h): 1 the baked relief in
+    // mm, 0 no bump.
+    float bump_scale = 1.0f;
     SkinCalibration calibration = SkinCalibration::Photo;
 };
 
@@ -121,6 +126,8 @@ class SkinMaterial final : public Material {
     /// side's coat exactly calibrated; the bilinear mask puts the edge between texels.
     bool on_nail(Vec2 uv) const { return tex_->nail.valid() && tex_->nail.sample(uv, 0) >= 0.5f; }
     MaterialAovs aovs(const SurfaceHit& hit) const override;
+    bool has_bump() const override { return tex_->height.valid() && p_.bump_scale != 0; }
+    Vec3 bump_normal(const SurfaceHit& hit, Vec3 dpdu, Vec3 dpdv) const override;
     bool has_subsurface() const override { return p_.mode == SkinMode::Subsurface; }
     BxDF subsurface_exit(const SurfaceHit& hit, const SubsurfaceEntryBxDF& entry) const override;
 

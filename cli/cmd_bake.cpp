@@ -1,5 +1,6 @@
 // `blanch bake`: the stia and base textures of the hand's fingertips (paper section 5.1,
 // scenes/bake.h, docs/bake.md) as float EXRs plus PNG previews.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -46,24 +47,30 @@ int cmd_bake(const Args& args) {
                 "the skeleton: texels on the back of each distal phalanx are projected onto the\n"
                 "finger's dorsal plane. Writes DIR/stia.exr (R,G,B,A = s, t, finger, alpha),\n"
                 "DIR/base.exr (linear albedo), DIR/nail.exr (the nail plates, where the skin\n"
-                "material puts the nail's glossier coat) and previews stia.png, alpha.png,\n"
-                "base.png, nail.png and fingers.png (each fingertip seen from its back through\n"
-                "the baked base).\n"
+                "material puts the nail's glossier coat), DIR/height.exr (the skin's relief in\n"
+                "mm: fingerprint ridges, joint creases, pores; the skin material bump-maps with\n"
+                "it) and previews stia.png, alpha.png, base.png, nail.png, height.png and\n"
+                "fingers.png (each fingertip seen from its back through the baked base).\n"
                 "See docs/bake.md.");
     p.positional("JOB", "job file (JSON); default: the built-in hand job", &job_path, false);
-    add_folder_output(p, &out, "stia.exr, base.exr, nail.exr and PNG previews");
+    add_folder_output(p, &out, "stia.exr, base.exr, nail.exr, height.exr and PNG previews");
     p.option("--model", "MODEL",
              "fingertip model folder (blanch fit); default: the job's skin "
              "material's, else the data folder's models/default",
              &model_dir);
     p.option("--res,--resolution", "N",
              "texture size N x N (default 1024; --resolution: the old name)", &o.resolution);
+    p.option("--height-res", "N",
+             "height map size N x N (default: twice the texture size, at most 16384)",
+             &o.height_resolution);
     p.option("--feather", "W", "alpha feather width in st units (default 0.2)", &feather);
     p.flag("-q,--quiet", "print nothing on success", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("bake", out);
     const OutputFolder folder("bake", out, {"stia.exr"}, FolderUse::Replace, quiet);
     if (o.resolution < 8 || o.resolution > 16384) throw UsageError("--res must be 8..16384");
+    if (o.height_resolution != 0 && (o.height_resolution < 8 || o.height_resolution > 16384))
+        throw UsageError("--height-res must be 8..16384");
     if (!(feather > 0 && feather <= 0.5)) throw UsageError("--feather must be in (0, 0.5]");
     o.feather = float(feather);
 
@@ -86,6 +93,11 @@ int cmd_bake(const Args& args) {
     write_exr((dir / "base.exr").string(), baked.base);
     write_exr((dir / "nail.exr").string(), baked.nail);
     write_png((dir / "nail.png").string(), baked.nail, false);
+    write_exr((dir / "height.exr").string(), baked.height);
+    // Grey 0.5 at the smooth surface, ±0.05 mm to black and white.
+    Image relief = baked.height;
+    for (float& v : relief.pixels) v = std::clamp(0.5f + v * 10.0f, 0.0f, 1.0f);
+    write_png((dir / "height.png").string(), relief, false);
     write_png((dir / "stia.png").string(), stia_preview(baked.stia, baked.coverage), false);
     Image alpha(baked.stia.width, baked.stia.height, 1);
     for (size_t i = 0; i < alpha.pixels.size(); ++i) alpha.pixels[i] = baked.stia.pixels[i * 4 + 3];

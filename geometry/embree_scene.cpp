@@ -217,6 +217,22 @@ void EmbreeScene::fill_hit(uint32_t prim, float u, float v, float t, SurfaceHit*
     hit->material = mesh_.material_ids.empty() ? 0 : mesh_.material_ids[prim];
 }
 
+void EmbreeScene::uv_derivatives(uint32_t prim, Vec3* dpdu, Vec3* dpdv) const {
+    *dpdu = *dpdv = Vec3(0, 0, 0);
+    if (mesh_.uvs.empty() || size_t(prim) * 3 + 2 >= mesh_.indices.size()) return;
+    uint32_t i0 = mesh_.indices[3 * prim], i1 = mesh_.indices[3 * prim + 1],
+             i2 = mesh_.indices[3 * prim + 2];
+    // [p1 - p0, p2 - p0] = [dpdu, dpdv] [uv1 - uv0, uv2 - uv0], solved by the 2x2 inverse.
+    Vec2 d1 = mesh_.uvs[i1] - mesh_.uvs[i0], d2 = mesh_.uvs[i2] - mesh_.uvs[i0];
+    float det = d1.x * d2.y - d1.y * d2.x;
+    if (!(std::abs(det) > 1e-12f)) return;
+    Vec3 e1 = mesh_.positions[i1] - mesh_.positions[i0],
+         e2 = mesh_.positions[i2] - mesh_.positions[i0];
+    float inv = 1 / det;
+    *dpdu = (e1 * d2.y - e2 * d1.y) * inv;
+    *dpdv = (e2 * d1.x - e1 * d2.x) * inv;
+}
+
 void EmbreeScene::intersect16(const Ray* rays, int count, SurfaceHit* hits, bool* found) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);

@@ -68,6 +68,10 @@ class EmbreeScene {
     /// Fills slab_thickness() for every triangle: 24 rays each, so only scenes with a
     /// subsurface material ask for it (scenes/scene.cpp).
     void compute_slab_thickness();
+    /// Triangle `prim`'s position derivatives over its uv (dp/du, dp/dv, pbrt's construction
+    /// from the vertices' positions and uvs), for bump mapping; zero vectors when the mesh has
+    /// no uvs or the triangle's uvs are degenerate.
+    void uv_derivatives(uint32_t prim, Vec3* dpdu, Vec3* dpdv) const;
     /// Unit normal of triangle `prim` from its winding (counter-clockwise: toward the viewer).
     Vec3 winding_normal(uint32_t prim) const { return faces_[prim].normal; }
     /// True if every edge shared by two triangles (vertices welded by position, so UV seams

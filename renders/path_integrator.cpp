@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bsdf/albedo_inversion.h"
+#include "bsdf/bump_mapping.h"
 #include "bsdf/bxdf_wavelengths.h"
 #include "bsdf/slab_calibration.h"
 #include "core/frame.h"
@@ -61,6 +62,7 @@ Rgb PathIntegrator::light_sample(size_t li, float pmf, const SurfaceHit& hit, co
     if (dot(ls->wi, hit.ng) <= 0) return Rgb(0.0f);
     Vec3 wi = frame.to_local(ls->wi);
     Rgb f = eval(bxdf, wo, wi);
+    if (hit.bumped) f *= bump_shadowing(hit.ns_smooth, hit.ns, ls->wi);
     if (is_black(f)) return Rgb(0.0f);
     Ray shadow{offset_ray_origin(hit.p, hit.ng, ls->wi), ls->wi};
     shadow.tmax = std::isinf(ls->dist) ? ls->dist : ls->dist * (1 - 1e-4f);
@@ -72,6 +74,27 @@ Rgb PathIntegrator::light_sample(size_t li, float pmf, const SurfaceHit& hit, co
     Rgb radiance = wl ? emission_at_wavelengths(ls->radiance, *wl) : ls->radiance;
     return f * radiance * (w / light_pdf);
 }
+
+namespace {
+
+// The material's bump of the shading normal (bsdf/bump_mapping.h), from the triangle's uv
+// derivatives; the interpolated normal is kept for the shadow-terminator term.
+void apply_bump(SurfaceHit& hit, const Material& material, const EmbreeScene& geometry) {
+    if (!material.has_bump()) return;
+    Vec3 dpdu, dpdv;
+    geometry.uv_derivatives(hit.prim, &dpdu, &dpdv);
+    Vec3 n = material.bump_normal(hit, dpdu, dpdv);
+    hit.ns_smooth = hit.ns;
+    hit.ns = n;
+    hit.bumped = true;
+}
+
+// The BSDF sample's weight times the terminator term, for a reflection off a bumped hit.
+void shadow_terminator(const SurfaceHit& hit, Vec3 wi_world, BSDFSample& bs) {
+    if (hit.bumped) bs.weight *= bump_shadowing(hit.ns_smooth, hit.ns, wi_world);
+}
+
+}  // namespace
 
 bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& entry,
                                     const Material& material, Vec3 wi_world, Sampler& sampler,
@@ -140,6 +163,7 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
     xh.prim = exit->prim;
     xh.material = exit->material;
     Frame xf = Frame::from_normal(xh.ns);
+    const Material& exit_material = *scene_.materials[size_t(xh.material)];
     float x_pick = sampler.get_1d();
     Vec2 x_light = sampler.get_2d();
     float x_lobe = sampler.get_1d();
@@ -151,7 +175,10 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
         hit = xh;
         return dot(exit->w_exit, xh.ng) > 0;
     }
-    const Material& exit_material = *scene_.materials[size_t(xh.material)];
+    // The fast exit leaves through the bumped surface (the exact walk sampled its refraction
+    // in the frame of the interpolated normal, above).
+    apply_bump(xh, exit_material, *scene_.geometry);
+    xf = Frame::from_normal(xh.ns);
     BxDF xb = exit_material.has_subsurface() ? exit_material.subsurface_exit(xh, exit_entry)
                                              : material.subsurface_exit(xh, exit_entry);
     if (wl) lift_to_wavelengths(xb, *wl);
@@ -161,6 +188,7 @@ bool PathIntegrator::through_medium(SurfaceHit& hit, const SubsurfaceEntryBxDF& 
     if (!bs || bs->pdf <= 0 || is_black(bs->weight)) return false;
     // The fast exit lobe reflects out of the surface.
     if (bs->is_transmission() || !(dot(xf.to_world(bs->wi), xh.ng) > 0)) return false;
+    shadow_terminator(xh, xf.to_world(bs->wi), *bs);
     hit = xh;
     return true;
 }
@@ -265,6 +293,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
         Vec2 u_dir = sampler.get_2d();
         float u_rr = sampler.get_1d();
 
+        apply_bump(hit, material, *scene_.geometry);
         BxDF bxdf = material.bxdf(hit);
         if (wl) lift_to_wavelengths(bxdf, *wl);
         if (settings_.walk.boundary == WalkBoundary::Exact)
@@ -293,6 +322,8 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             wi_world = Frame::from_normal(hit.ns).to_world(bs->wi);
         } else if (!(side > 0)) {
             break;
+        } else {
+            shadow_terminator(hit, wi_world, *bs);
         }
         beta *= bs->weight;
         prev_bsdf_pdf = bs->pdf;

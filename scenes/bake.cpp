@@ -18,6 +18,7 @@
 #include "core/texture.h"
 #include "geometry/skinning.h"
 #include "geometry/subdivision.h"
+#include "scenes/value_noise.h"
 
 namespace blanch {
 
@@ -144,31 +145,6 @@ StiaSample classify(const std::array<FingerFrame, kFingerCount>& fingers, const 
     return out;
 }
 
-// Smooth value noise in [-1, 1] on the integer lattice, from a hash of the lattice point.
-uint64_t mix64(uint64_t x) {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-}
-float lattice(uint64_t seed, int64_t i, int64_t j, int64_t k) {
-    uint64_t h = mix64(seed ^ mix64(uint64_t(i) ^ mix64(uint64_t(j) ^ mix64(uint64_t(k)))));
-    return float(double(h >> 11) * (2.0 / 9007199254740992.0) - 1.0);
-}
-float value_noise(uint64_t seed, Vec3 p) {
-    float fx = std::floor(p.x), fy = std::floor(p.y), fz = std::floor(p.z);
-    auto fade = [](float t) { return t * t * t * (t * (t * 6 - 15) + 10); };
-    float u = fade(p.x - fx), v = fade(p.y - fy), w = fade(p.z - fz);
-    int64_t i = int64_t(fx), j = int64_t(fy), k = int64_t(fz);
-    float r = 0;
-    for (int c = 0; c < 8; ++c) {
-        int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-        float wt = (di ? u : 1 - u) * (dj ? v : 1 - v) * (dk ? w : 1 - w);
-        r += wt * lattice(seed, i + di, j + dj, k + dk);
-    }
-    return r;
-}
-
 // The base skin before the paste: the glTF texture when the material has one, else the
 // procedural albedo.
 Rgb skin_at(const BakeMesh& m, const std::vector<Texture>& textures,
@@ -248,6 +224,16 @@ std::vector<TexelHit> rasterise(const BakeMesh& m, int N, int dilate) {
             }
     }
     return hits;
+}
+
+// The 3D point and unit normal a texel claims (its triangle's barycentric blend).
+void texel_point(const BakeMesh& m, const TexelHit& h, Vec3* p, Vec3* n) {
+    const uint32_t* v = &m.tris[size_t(h.tri) * 3];
+    float b0 = 1 - h.b1 - h.b2;
+    *p = m.positions[v[0]] * b0 + m.positions[v[1]] * h.b1 + m.positions[v[2]] * h.b2;
+    Vec3 s = m.normals[v[0]] * b0 + m.normals[v[1]] * h.b1 + m.normals[v[2]] * h.b2;
+    float l = length(s);
+    *n = l > 0 ? s / l : Vec3(0, 0, 1);
 }
 
 Image stia_image(int N) {
@@ -408,6 +394,88 @@ std::array<FingerFrame, kFingerCount> finger_frames(const GltfAsset& asset, cons
     return out;
 }
 
+ReliefLayout relief_layout(const GltfAsset& asset,
+                           const std::array<FingerFrame, kFingerCount>& fingers) {
+    ReliefLayout l;
+    std::vector<Mat4> world = joint_world_transforms(asset);
+    auto joint = [&](const std::string& name) { return joint_index(asset, name); };
+    auto dorsal_of = [&](int j, Vec3 axis) {
+        Vec3 y = world[size_t(j)].column(1);
+        Vec3 d = y - axis * dot(y, axis);
+        return length(d) > 0 ? normalize(d) : Vec3(0, 1, 0);
+    };
+    BakeMesh m = bake_mesh(asset);
+    Weld w = weld_by_position(m.positions);
+    for (int f = 0; f < kFingerCount; ++f) {
+        const FingerFrame& F = fingers[size_t(f)];
+        // The pad centre: the surface vertex nearest to the line leaving the bone toward the
+        // palm at 55 % of the way from the distal joint to the tip.
+        Vec3 base = F.distal_joint + F.axis * (0.55f * F.tip_length) + F.right * F.lateral_offset;
+        Vec3 palmar = -F.dorsal;
+        float best = std::numeric_limits<float>::infinity();
+        Vec3 centre = base + palmar * F.radius;
+        for (const Vec3& p : w.positions) {
+            Vec3 rel = p - base;
+            float h = dot(rel, palmar);
+            if (h <= 0 || h > 2 * F.radius) continue;
+            float off = length(rel - palmar * h);
+            if (off < best) best = off, centre = p;
+        }
+        ReliefPad pad;
+        pad.centre = centre;
+        pad.palmar = palmar;
+        pad.axis = F.axis;
+        pad.radius_m = F.radius;
+        pad.reach_m = 0.5f * F.tip_length;
+        l.pads.push_back(pad);
+        // The interphalangeal joints: for the fingers the distal (DIP) and intermediate (PIP)
+        // phalanges' bases, for the thumb its distal phalanx's base (IP) and the MCP.
+        const std::string prefix = kFingerJointPrefix[size_t(f)];
+        const char* names[2][3] = {{"-phalanx-distal", "-tip", ""},
+                                   {"-phalanx-intermediate", "-phalanx-distal", ""}};
+        const char* thumb[2][3] = {{"-phalanx-distal", "-tip", ""},
+                                   {"-phalanx-proximal", "-phalanx-distal", ""}};
+        for (int k = 0; k < 2; ++k) {
+            const char* const* n = f == 0 ? thumb[k] : names[k];
+            int a = joint(prefix + n[0]), b = joint(prefix + n[1]);
+            if (a < 0 || b < 0) continue;
+            ReliefJoint j;
+            j.centre = world[size_t(a)].translation_part();
+            Vec3 bone = world[size_t(b)].translation_part() - j.centre;
+            if (!(length(bone) > 0)) continue;
+            j.axis = normalize(bone);
+            j.dorsal = dorsal_of(a, j.axis);
+            j.radius_m = F.radius * (k == 0 ? 1.0f : 1.15f);
+            l.joints.push_back(j);
+        }
+    }
+    int wrist = joint("wrist");
+    l.hand_dorsal = wrist >= 0 ? normalize(world[size_t(wrist)].column(1)) : fingers[2].dorsal;
+    return l;
+}
+
+Image bake_height(const GltfAsset& asset, const ReliefLayout& layout, const ReliefOptions& o, int N,
+                  int dilate_texels, const Image& nail) {
+    BakeMesh m = bake_mesh(asset);
+    std::vector<TexelHit> hits = rasterise(m, N, dilate_texels);
+    Texture nail_tex;
+    if (!nail.empty()) nail_tex = Texture(std::make_shared<Image>(nail));
+    Image out(N, N, 1);
+    tbb::parallel_for(0, N, [&](int y) {
+        for (int x = 0; x < N; ++x) {
+            size_t i = size_t(y) * N + x;
+            const TexelHit& h = hits[i];
+            if (h.tri < 0) continue;
+            Vec3 p, n;
+            texel_point(m, h, &p, &n);
+            float on_nail =
+                nail_tex.valid() ? nail_tex.sample(Vec2((x + 0.5f) / N, (y + 0.5f) / N), 0) : 0.0f;
+            out.pixels[i] = skin_relief_mm(layout, o, p, n, on_nail);
+        }
+    });
+    return out;
+}
+
 Rgb procedural_skin_albedo(Vec3 p) {
     // Noise coordinates in millimetres: blotches of ~20 mm and ~7 mm, a fine mottle of ~2.5 mm.
     Vec3 q = p * 1000.0f;
@@ -427,11 +495,13 @@ BakedTextures bake_fingertips(const GltfAsset& asset, const fitting::FingertipMo
         throw std::invalid_argument("bake resolution must be 8..16384");
     if (!(o.feather > 0 && o.feather <= 0.5f) || !(o.normal_hi > o.normal_lo) ||
         !(o.frame_per_bone > 0) || o.dilate_texels < 0 || !(o.mask_hi > o.mask_lo) ||
-        !(o.mask_blur >= 0))
+        !(o.mask_blur >= 0) || o.height_resolution < 0 || o.height_resolution > 16384 ||
+        !(o.relief.ridge_period_mm > 0) || !(o.relief.crease_width_mm > 0) ||
+        !(o.relief.pore_radius_mm > 0) || !(o.relief.pore_spacing_mm > 0))
         throw std::invalid_argument(
             "bad bake options (feather in (0, 0.5], normal_hi > "
             "normal_lo, frame_per_bone > 0, dilate_texels >= 0, mask_hi > mask_lo, "
-            "mask_blur >= 0)");
+            "mask_blur >= 0, height_resolution 0..16384, positive relief periods and widths)");
     if (model.base.empty() || model.base.channels < 3)
         throw std::invalid_argument("the model has no zero-force (base) image");
     const int N = o.resolution;
@@ -470,12 +540,8 @@ BakedTextures bake_fingertips(const GltfAsset& asset, const fitting::FingertipMo
             size_t i = size_t(y) * N + x;
             const TexelHit& h = hits[i];
             if (h.tri < 0) continue;
-            const uint32_t* v = &m.tris[size_t(h.tri) * 3];
-            float b0 = 1 - h.b1 - h.b2;
-            Vec3 p = m.positions[v[0]] * b0 + m.positions[v[1]] * h.b1 + m.positions[v[2]] * h.b2;
-            Vec3 n = m.normals[v[0]] * b0 + m.normals[v[1]] * h.b1 + m.normals[v[2]] * h.b2;
-            float nl = length(n);
-            n = nl > 0 ? n / nl : Vec3(0, 0, 1);
+            Vec3 p, n;
+            texel_point(m, h, &p, &n);
             Vec2 uv((x + 0.5f) / N, (y + 0.5f) / N);
             StiaSample st = classify(out.fingers, o, mask, p, n);
             float* px = &out.stia.pixels[i * 4];
@@ -520,6 +586,9 @@ BakedTextures bake_fingertips(const GltfAsset& asset, const fitting::FingertipMo
         }
     });
     out.stia.channel_names = {"R", "G", "B", "A"};
+    out.relief = relief_layout(asset, out.fingers);
+    const int H = o.height_resolution > 0 ? o.height_resolution : std::min(16384, 2 * N);
+    out.height = bake_height(asset, out.relief, o.relief, H, o.dilate_texels, out.nail);
     return out;
 }
 

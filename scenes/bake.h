@@ -24,6 +24,7 @@
 #include "fitting/model.h"
 #include "geometry/gltf.h"
 #include "scenes/nail_plate.h"
+#include "scenes/skin_relief.h"
 
 namespace blanch {
 
@@ -58,6 +59,11 @@ struct BakeOptions {
     bool color_match = true;
     // The nail plate of the nail mask, in each fingertip frame.
     NailShape nail;
+    // The micro-relief height map (scenes/skin_relief.h): its size, 0 for twice `resolution`
+    // (ridges 0.47 mm apart need about three texels per period, and the atlas gives the pads
+    // about 0.3 mm per texel at 1024), and its features.
+    int height_resolution = 0;
+    ReliefOptions relief;
 };
 
 /// One finger's dorsal frame in the rest pose (world space, metres).
@@ -79,9 +85,11 @@ struct BakedTextures {
     // where alpha > 0, so bilinear lookups where alpha > 0 see one finger), -1 elsewhere, where
     // s = t = alpha = 0. Consumers: skip alpha == 0, else use lround(finger).
     Image stia;
-    Image base;      // 3 channels, linear albedo
-    Image coverage;  // 1 channel: 1 on texels inside a UV triangle, 0.5 dilated, 0 unbaked
-    Image nail;      // 1 channel, [0, 1]: the nail plates (scenes/nail_plate.h), 0 elsewhere
+    Image base;           // 3 channels, linear albedo
+    Image coverage;       // 1 channel: 1 on texels inside a UV triangle, 0.5 dilated, 0 unbaked
+    Image nail;           // 1 channel, [0, 1]: the nail plates (scenes/nail_plate.h), 0 elsewhere
+    Image height;         // 1 channel, millimetres above the smooth surface (scenes/skin_relief.h)
+    ReliefLayout relief;  // where the height map's pads and joints are (rest pose, metres)
     std::array<FingerFrame, kFingerCount> fingers;
     Rgb skin_gain{1.0f};  // the colour match applied to the skin base (1 when off)
 };
@@ -89,6 +97,16 @@ struct BakedTextures {
 /// The five fingers' dorsal frames from the asset's rest pose skeleton and mesh. Throws
 /// InputError naming the asset when a finger's distal or tip joint is missing.
 std::array<FingerFrame, kFingerCount> finger_frames(const GltfAsset& asset, const BakeOptions& o);
+
+/// Where the relief's fingertip pads and creased joints lie on the asset's rest pose: a pad
+/// centre on the palmar surface of each distal phalanx, the interphalangeal joints (the
+/// thumb's MCP and IP), the back of the hand from the wrist joint's +Y.
+ReliefLayout relief_layout(const GltfAsset& asset, const std::array<FingerFrame, kFingerCount>& f);
+
+/// The height map alone (BakedTextures::height) at N x N, with the nail mask `nail` (any size,
+/// may be empty) keeping pores off the plates. Deterministic.
+Image bake_height(const GltfAsset& asset, const ReliefLayout& layout, const ReliefOptions& o, int N,
+                  int dilate_texels, const Image& nail);
 
 /// Procedural skin albedo (linear) at a rest-pose point in metres: a smooth, deterministic
 /// variation around a light skin tone, continuous across UV seams because it lives in 3D.

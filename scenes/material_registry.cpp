@@ -78,17 +78,20 @@ std::unique_ptr<Material> create_skin(const Params& p, const MaterialContext& ct
     sp.mfp_mm = p.get_vec3("mfp_mm", sp.mfp_mm);
     if (!(sp.mfp_mm.x > 0 && sp.mfp_mm.y > 0 && sp.mfp_mm.z > 0) || max_component(sp.mfp_mm) > 1000)
         throw p.error("mfp_mm", "each channel must be in (0, 1000] mm");
+    sp.bump_scale = p.get_float("bump_scale", sp.bump_scale, 0.0f, 100.0f);
     int resolution = p.get_int("bake_resolution", 1024, 16, 8192);
     std::string stia = p.get_path("stia", ""), base = p.get_path("base", "");
-    std::string nail = p.get_path("nail", "");
+    std::string nail = p.get_path("nail", ""), height = p.get_path("height", "");
     if (!nail.empty() && stia.empty())
         throw p.error("nail", "a nail mask file goes with stia and base (else it is baked)");
+    if (!height.empty() && stia.empty())
+        throw p.error("height", "a height map file goes with stia and base (else it is baked)");
     if (stia.empty() != base.empty())
         throw p.error(stia.empty() ? "stia" : "base", "give both stia and base, or neither");
     if (!ctx.skin || !ctx.asset)
         throw std::logic_error("skin material created without its resources");
     auto model = ctx.skin->model(model_dir);
-    auto tex = ctx.skin->textures(model_dir, *ctx.asset, resolution, stia, base, nail);
+    auto tex = ctx.skin->textures(model_dir, *ctx.asset, resolution, stia, base, nail, height);
     if (ctx.coefficients) {
         auto given = ctx.coefficients->find(model_dir);
         if (given != ctx.coefficients->end())

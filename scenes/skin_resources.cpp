@@ -18,17 +18,18 @@ std::shared_ptr<const fitting::FingertipModel> SkinResources::model(const std::s
 
 std::shared_ptr<const SkinTextures> SkinResources::textures(
     const std::string& model_dir, const GltfAsset& asset, int bake_resolution,
-    const std::string& stia_path, const std::string& base_path, const std::string& nail_path) {
+    const std::string& stia_path, const std::string& base_path, const std::string& nail_path,
+    const std::string& height_path) {
     auto m = model(model_dir);
     std::string key = model_dir + "|" + asset.path + "|" + std::to_string(bake_resolution) + "|" +
-                      stia_path + "|" + base_path + "|" + nail_path;
+                      stia_path + "|" + base_path + "|" + nail_path + "|" + height_path;
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = textures_.find(key);
     if (it != textures_.end()) return it->second;
     auto tex = std::make_shared<SkinTextures>();
     tex->sigma_h = m->sigma_h;
     tex->eigen = Texture(std::make_shared<const Image>(m->eigen), TextureWrap::ClampToEdge);
-    Image stia, base, nail;
+    Image stia, base, nail, height;
     if (stia_path.empty() || base_path.empty()) {
         BakeOptions opt;
         opt.resolution = bake_resolution;
@@ -36,7 +37,9 @@ std::shared_ptr<const SkinTextures> SkinResources::textures(
         stia = std::move(baked.stia);
         base = std::move(baked.base);
         nail = std::move(baked.nail);
+        height = std::move(baked.height);
     }
+    if (!height_path.empty()) height = read_image(height_path, false);
     if (!nail_path.empty()) nail = read_image(nail_path, false);
     if (!stia_path.empty()) stia = read_image(stia_path, false);
     if (!base_path.empty()) base = read_image(base_path);
@@ -49,6 +52,10 @@ std::shared_ptr<const SkinTextures> SkinResources::textures(
         if (nail.width != tex->base.image().width || nail.height != tex->base.image().height)
             throw InputError(nail_path, "the nail mask must have the base texture's size");
         tex->nail = Texture(std::make_shared<const Image>(std::move(nail)));
+    }
+    if (!height.empty()) {
+        if (height.channels < 1) throw InputError(height_path, "the height map has no channel");
+        tex->height = Texture(std::make_shared<const Image>(std::move(height)));
     }
     textures_[key] = tex;
     return tex;

@@ -20,12 +20,14 @@ class SkinResources {
     std::shared_ptr<const fitting::FingertipModel> model(const std::string& dir);
     /// Textures for (model, asset): baked on first use at `bake_resolution`, unless
     /// stia_path/base_path name files to read instead. The nail mask is the bake's when it
-    /// bakes, else nail_path's (none when empty: the whole hand has the skin's coat).
+    /// bakes, else nail_path's (none when empty: the whole hand has the skin's coat); the
+    /// height map likewise, else height_path's (none when empty: no bump).
     std::shared_ptr<const SkinTextures> textures(const std::string& model_dir,
                                                  const GltfAsset& asset, int bake_resolution,
                                                  const std::string& stia_path,
                                                  const std::string& base_path,
-                                                 const std::string& nail_path = "");
+                                                 const std::string& nail_path = "",
+                                                 const std::string& height_path = "");
 
   private:
     std::mutex mutex_;
