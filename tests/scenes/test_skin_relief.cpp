@@ -169,16 +169,19 @@ TEST(SkinRelief, RidgePeriodMeasuredByFftOfTheBakedMapIsTheOneAskedFor) {
 TEST(SkinRelief, CreasesAtTheJointsPoresOnTheBackRidgesOnlyOnThePads) {
     const Hand& h = hand();
     ReliefOptions o;
+    // The distal joints' furrows lie at the edge of the pads' ridges: creases alone here.
+    ReliefOptions creases = o;
+    creases.ridge_amplitude_mm = 0;
     // At each joint's palmar furrow line (0.6 mm past the joint) on the palmar surface.
     for (size_t j = 0; j < h.layout.joints.size(); ++j) {
         const ReliefJoint& J = h.layout.joints[j];
         Vec3 n = -J.dorsal;
         Vec3 p = J.centre + J.axis * 0.0006f + n * J.radius_m;
-        float depth = -skin_relief_mm(h.layout, o, p, n, 0.0f);
+        float depth = -skin_relief_mm(h.layout, creases, p, n, 0.0f);
         EXPECT_GT(depth, 0.6f * o.crease_depth_mm) << "joint " << j;
         // A millimetre and a half from the furrows the skin is flat again.
         Vec3 q = J.centre + J.axis * 0.0021f + n * J.radius_m;
-        EXPECT_LT(std::abs(skin_relief_mm(h.layout, o, q, n, 0.0f)), 0.2f * o.crease_depth_mm)
+        EXPECT_LT(std::abs(skin_relief_mm(h.layout, creases, q, n, 0.0f)), 0.2f * o.crease_depth_mm)
             << "joint " << j;
     }
     // Pores on the back of the hand: a 3 x 3 mm patch over the back of the middle metacarpal
