@@ -3,6 +3,7 @@
 #pragma once
 #include <optional>
 
+#include "core/emission_spectrum.h"
 #include "core/ray.h"
 #include "core/vec.h"
 
@@ -36,6 +37,9 @@ class Light {
     /// Approximate emitted power (W, luminance) for light selection; scene bounds let
     /// infinite lights estimate theirs.
     virtual float power(Vec3 scene_center, float scene_radius) const = 0;
+    /// The emission's spectrum for spectral mode, its radiance's RGB then being the spectrum's
+    /// colour times a luminance; null: the RGB radiance is lifted as an illuminant.
+    virtual const EmissionSpectrum* spectrum() const { return nullptr; }
 };
 
 }  // namespace blanch

@@ -9,6 +9,8 @@
 // of kAreaSamplingBelowSr the solid-angle mode samples by area too. The choice depends only
 // on the receiver, so sample() and pdf() always agree on it.
 #pragma once
+#include <memory>
+
 #include "core/frame.h"
 #include "core/light.h"
 #include "core/spherical_rectangle.h"
@@ -23,13 +25,18 @@ constexpr float kAreaSamplingBelowSr = 0.1f;
 
 class RectLight final : public Light {
   public:
+    /// `spectrum`: the emission's spectrum in spectral mode (then `radiance` is its colour
+    /// times a luminance, EmissionSpectrum::linear_srgb), or null.
     RectLight(Vec3 center, Vec3 normal, Vec2 size_m, Rgb radiance,
-              RectSampling sampling = RectSampling::SolidAngle)
+              RectSampling sampling = RectSampling::SolidAngle,
+              std::shared_ptr<const EmissionSpectrum> spectrum = nullptr)
         : c_(center),
           frame_(Frame::from_normal(normalize(normal))),
           size_(size_m),
           L_(radiance),
-          sampling_(sampling) {}
+          sampling_(sampling),
+          spectrum_(std::move(spectrum)) {}
+    const EmissionSpectrum* spectrum() const override { return spectrum_.get(); }
     std::optional<LightSample> sample(Vec3 p, Vec2 u) const override {
         if (!(dot(p - c_, frame_.n) > 0)) return std::nullopt;  // behind the emitting side
         double solid_angle = 0;
@@ -96,6 +103,7 @@ class RectLight final : public Light {
     Vec2 size_;
     Rgb L_;
     RectSampling sampling_;
+    std::shared_ptr<const EmissionSpectrum> spectrum_;
 };
 
 }  // namespace blanch

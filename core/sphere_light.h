@@ -1,6 +1,8 @@
 // Spherical area light with uniform radiance, sampled by the cone it subtends at the receiver
 // (pbrt-v4 Sphere::Sample with a reference point).
 #pragma once
+#include <memory>
+
 #include "core/frame.h"
 #include "core/light.h"
 
@@ -8,8 +10,11 @@ namespace blanch {
 
 class SphereLight final : public Light {
   public:
-    SphereLight(Vec3 center, float radius_m, Rgb radiance)
-        : c_(center), r_(radius_m), L_(radiance) {}
+    /// `spectrum` as for RectLight.
+    SphereLight(Vec3 center, float radius_m, Rgb radiance,
+                std::shared_ptr<const EmissionSpectrum> spectrum = nullptr)
+        : c_(center), r_(radius_m), L_(radiance), spectrum_(std::move(spectrum)) {}
+    const EmissionSpectrum* spectrum() const override { return spectrum_.get(); }
     std::optional<LightSample> sample(Vec3 p, Vec2 u) const override {
         Vec3 to_c = c_ - p;
         float d2 = dot(to_c, to_c);
@@ -55,6 +60,7 @@ class SphereLight final : public Light {
     Vec3 c_;
     float r_;
     Rgb L_;
+    std::shared_ptr<const EmissionSpectrum> spectrum_;
 };
 
 }  // namespace blanch

@@ -16,6 +16,20 @@
 
 namespace blanch {
 
+namespace {
+
+// A light's emission at a spectral path's wavelengths from the RGB radiance it gave (a sample's
+// or a hit's, zero on an emitter's back): its own spectrum at the luminance that RGB carries
+// (the RGB is the spectrum's colour times it), or the RGB lifted as an illuminant.
+Rgb light_emission_at_wavelengths(const Light& light, Rgb rgb, const WavelengthSet<3>& w) {
+    const EmissionSpectrum* spectrum = light.spectrum();
+    if (!spectrum) return emission_at_wavelengths(rgb, w);
+    const float unit = luminance(spectrum->linear_srgb());
+    return unit > 0 ? spectrum->at(w) * (luminance(rgb) / unit) : Rgb(0.0f);
+}
+
+}  // namespace
+
 PathIntegrator::PathIntegrator(const Scene& scene, int max_depth, LightStrategy strategy,
                                const IntegratorSettings& settings)
     : scene_(scene), max_depth_(max_depth), strategy_(strategy), settings_(settings) {
@@ -71,7 +85,8 @@ Rgb PathIntegrator::light_sample(size_t li, float pmf, const SurfaceHit& hit, co
     float light_pdf = pmf * ls->pdf;
     bool mis = strategy_ == LightStrategy::Mis;
     float w = mis && !ls->delta ? power_heuristic(light_pdf, pdf(bxdf, wo, wi)) : 1.0f;
-    Rgb radiance = wl ? emission_at_wavelengths(ls->radiance, *wl) : ls->radiance;
+    Rgb radiance =
+        wl ? light_emission_at_wavelengths(*scene_.lights[li], ls->radiance, *wl) : ls->radiance;
     return f * radiance * (w / light_pdf);
 }
 
@@ -235,6 +250,9 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
         wl = &wavelengths;
     }
     auto emitted = [wl](Rgb rgb) { return wl ? emission_at_wavelengths(rgb, *wl) : rgb; };
+    auto emitted_by = [wl](const Light& light, Rgb rgb) {
+        return wl ? light_emission_at_wavelengths(light, rgb, *wl) : rgb;
+    };
 
     for (int depth = 0;; ++depth) {
         SurfaceHit hit;
@@ -263,7 +281,7 @@ PathSample PathIntegrator::li(Ray ray, Sampler& sampler, const SurfaceHit* first
             Ray r = ray;
             r.tmax = t_surface;
             if (scene_.lights[i]->intersect(r, &t, &Le) && t < t_surface) {
-                out.L += beta * emitted(Le) * emission_weight(i, ray.d);
+                out.L += beta * emitted_by(*scene_.lights[i], Le) * emission_weight(i, ray.d);
                 t_nearest_light = std::min(t_nearest_light, t);
             }
         }

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <map>
+#include <stdexcept>
 
 #include "core/enum_names.h"
 #include "core/environment_light.h"
@@ -15,14 +16,59 @@ namespace blanch {
 // Light positions and sizes within a million metres, so distances stay finite in float.
 constexpr float kMaxCoordinateM = 1e6f;
 
+// A light's "radiance", and with it its "spectrum" if given: "D65", "A" or [[nm, value], ...].
+// With a spectrum the radiance is one luminance (a number, or a grey [v, v, v]) and the RGB
+// radiance becomes the spectrum's colour at that luminance (core/emission_spectrum.h).
+struct Emission {
+    Rgb radiance;
+    std::shared_ptr<const EmissionSpectrum> spectrum;
+};
+
+static Emission read_emission(const Params& p) {
+    Rgb L = p.get_vec3("radiance", Rgb(10));
+    if (L.x < 0 || L.y < 0 || L.z < 0) throw p.error("radiance", "must be >= 0");
+    if (!p.has("spectrum")) return {L, nullptr};
+    const nlohmann::json& v = p.raw("spectrum");
+    std::shared_ptr<const EmissionSpectrum> spectrum;
+    if (v.is_string()) {
+        static constexpr EnumName<EmissionSpectrum::Kind> kNamed[] = {
+            {"D65", EmissionSpectrum::Kind::D65}, {"A", EmissionSpectrum::Kind::IlluminantA}};
+        const std::string name = v.get<std::string>();
+        auto kind = enum_value(kNamed, name);
+        if (!kind)
+            throw p.error("spectrum", "unknown spectrum '" + name + "' (expected " +
+                                          enum_names(kNamed) + ", or [[nm, value], ...])");
+        spectrum = std::make_shared<EmissionSpectrum>(*kind == EmissionSpectrum::Kind::D65
+                                                          ? EmissionSpectrum::d65()
+                                                          : EmissionSpectrum::illuminant_a());
+    } else {
+        std::vector<std::pair<float, float>> rows;
+        if (v.is_array())
+            for (const auto& r : v) {
+                if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+                    throw p.error("spectrum", "expected [[nm, value], ...] of numbers");
+                rows.emplace_back(r[0].get<float>(), r[1].get<float>());
+            }
+        else
+            throw p.error("spectrum", "expected \"D65\", \"A\" or [[nm, value], ...]");
+        try {
+            spectrum = std::make_shared<EmissionSpectrum>(EmissionSpectrum::table(rows));
+        } catch (const std::invalid_argument& e) {
+            throw p.error("spectrum", e.what());
+        }
+    }
+    if (!(L.x == L.y && L.y == L.z))
+        throw p.error("radiance", "with a spectrum, the radiance is one luminance (a number)");
+    return {spectrum->linear_srgb() * L.x, spectrum};
+}
+
 static std::shared_ptr<const Light> create_rect(const Params& p) {
     Vec3 n = p.get_vec3("normal", Vec3(0, -1, 0), kMaxCoordinateM);
     if (!(length(n) > 0)) throw p.error("normal", "must not be zero");
     Vec2 size = p.get_vec2("size", Vec2(0.1f, 0.1f));
     if (!(size.x > 0 && size.y > 0 && size.x <= kMaxCoordinateM && size.y <= kMaxCoordinateM))
         throw p.error("size", "both sides must be in (0, 1e6] metres");
-    Rgb L = p.get_vec3("radiance", Rgb(10));
-    if (L.x < 0 || L.y < 0 || L.z < 0) throw p.error("radiance", "must be >= 0");
+    const Emission e = read_emission(p);
     static constexpr EnumName<RectSampling> kSamplings[] = {
         {"solid-angle", RectSampling::SolidAngle}, {"area", RectSampling::Area}};
     std::string sampling = p.get_string("sampling", "solid-angle");
@@ -31,15 +77,14 @@ static std::shared_ptr<const Light> create_rect(const Params& p) {
         throw p.error("sampling", "unknown rect light sampling '" + sampling + "' (expected " +
                                       enum_names(kSamplings) + ")");
     return std::make_shared<RectLight>(p.get_vec3("center", Vec3(0, 0.5f, 0), kMaxCoordinateM), n,
-                                       size, L, *parsed);
+                                       size, e.radiance, *parsed, e.spectrum);
 }
 
 static std::shared_ptr<const Light> create_sphere(const Params& p) {
     float r = p.get_float("radius", 0.05f, 1e-6f, 1e6f);
-    Rgb L = p.get_vec3("radiance", Rgb(10));
-    if (L.x < 0 || L.y < 0 || L.z < 0) throw p.error("radiance", "must be >= 0");
+    const Emission e = read_emission(p);
     return std::make_shared<SphereLight>(p.get_vec3("center", Vec3(0, 0.5f, 0), kMaxCoordinateM), r,
-                                         L);
+                                         e.radiance, e.spectrum);
 }
 
 std::shared_ptr<const Light> create_light(const Params& p) {

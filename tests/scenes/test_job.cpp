@@ -214,3 +214,41 @@ TEST(Job, SpectralIsARenderKeyThatTheIntegratorBlockKeeps) {
     e = error_of("{\"scene\": \"a.glb\",\n \"integrator\": {\"spectral\": true}}");
     EXPECT_NE(std::string(e.what()).find("spectral"), std::string::npos) << e.what();
 }
+
+// A light's "spectrum": "D65", "A" or a table; the radiance then one luminance, and the light's
+// RGB the spectrum's colour at it (so RGB mode sees the colour too). Errors name the key and
+// its line.
+TEST(Job, LightSpectrumIsNamedOrTabulatedWithOneLuminance) {
+    Job j = parse_job(R"({"scene": "a.glb", "lights": [
+        {"type": "sphere", "radiance": 20, "spectrum": "A"},
+        {"type": "rect", "radiance": [5, 5, 5], "spectrum": [[440, 0], [455, 1], [470, 0]]},
+        {"type": "rect", "radiance": [1, 2, 3]}]})",
+                      "j.json", "");
+    ASSERT_EQ(j.lights.size(), 3u);
+    ASSERT_NE(j.lights[0]->spectrum(), nullptr);
+    EXPECT_EQ(j.lights[0]->spectrum()->kind(), EmissionSpectrum::Kind::IlluminantA);
+    ASSERT_NE(j.lights[1]->spectrum(), nullptr);
+    EXPECT_EQ(j.lights[1]->spectrum()->kind(), EmissionSpectrum::Kind::Table);
+    EXPECT_EQ(j.lights[2]->spectrum(), nullptr);
+    // A's colour at luminance 20: reddish, luminance 20.
+    const float power_a = j.lights[0]->power(Vec3(0), 1);
+    EXPECT_GT(power_a, 0.0f);
+    for (const char* bad :
+         {R"("spectrum": "F11")", R"("spectrum": 5)", R"("spectrum": [[500, 1]])",
+          R"("spectrum": [[500, 1], [490, 1]])", R"("spectrum": [[500, "x"], [510, 1]])",
+          R"("radiance": [1, 2, 3], "spectrum": "A")"}) {
+        InputError e = error_of(std::string("{\"scene\": \"a.glb\",\n \"lights\": [{\"type\": "
+                                            "\"rect\",\n  ") +
+                                bad + "}]}");
+        EXPECT_EQ(e.line(), 3) << bad << ": " << e.what();
+        const std::string w = e.what();
+        EXPECT_TRUE(w.find("spectrum") != std::string::npos ||
+                    w.find("radiance") != std::string::npos)
+            << bad << ": " << w;
+    }
+    EXPECT_NE(std::string(error_of(R"({"scene": "a.glb", "lights": [
+        {"type": "rect", "spectrum": "F11"}]})")
+                              .what())
+                  .find("D65 or A"),
+              std::string::npos);
+}
