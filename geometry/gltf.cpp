@@ -279,6 +279,7 @@ struct Loader {
         GltfPrimitive out;
         out.node = node;
         out.mesh = mesh;
+        out.mesh_name = model.meshes[size_t(mesh)].name;
         if (prim.material >= 0 && size_t(prim.material) >= model.materials.size())
             fail(what + ": material " + std::to_string(prim.material) + " does not exist");
         out.material = prim.material;

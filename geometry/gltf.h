@@ -21,9 +21,10 @@ namespace blanch {
 /// One triangle primitive of a mesh, instanced by one node. Vertex arrays are the file's, in the
 /// mesh's own space (not yet transformed by the node or skin).
 struct GltfPrimitive {
-    int node = -1;      // owning node (index into GltfAsset::nodes)
-    int mesh = -1;      // glTF mesh index
-    int material = -1;  // index into GltfAsset::materials, -1 for glTF's default material
+    int node = -1;          // owning node (index into GltfAsset::nodes)
+    int mesh = -1;          // glTF mesh index
+    std::string mesh_name;  // the glTF mesh's name, may be empty
+    int material = -1;      // index into GltfAsset::materials, -1 for glTF's default material
     std::vector<Vec3> positions;
     std::vector<Vec3> normals;      // empty if the file has none
     std::vector<Vec2> uvs;          // TEXCOORD_0, glTF convention (v down), may be empty

@@ -18,4 +18,8 @@ struct TriangleMesh {
     size_t triangle_count() const { return indices.size() / 3; }
 };
 
+/// Appends b's vertices and triangles to a (b's indices shifted past a's vertices); when only
+/// one of them has UVs, the other's vertices get (0, 0).
+void append_mesh(TriangleMesh& a, const TriangleMesh& b);
+
 }  // namespace blanch

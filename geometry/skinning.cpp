@@ -1,6 +1,8 @@
 // Linear blend skinning and the posed skeleton; see skinning.h for the hierarchy rules.
 #include "geometry/skinning.h"
 
+#include <algorithm>
+#include <iterator>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -158,13 +160,14 @@ Quat joint_rest_rotation(const GltfAsset& asset, const std::string& name) {
     return s.rest_local[j].rotation;
 }
 
-ControlMesh skin_mesh(const GltfAsset& asset, const Pose& pose) {
+std::vector<PosedPrimitive> pose_primitives(const GltfAsset& asset, const Pose& pose,
+                                            const std::vector<char>& with_normals) {
     Skeleton s = build_skeleton(asset);
     std::vector<Mat4> joint_world = posed_world(asset, s, pose);
-    ControlMesh out;
-    bool any_uvs = false;
-    for (const GltfPrimitive& prim : asset.primitives) any_uvs |= !prim.uvs.empty();
-    for (const GltfPrimitive& prim : asset.primitives) {
+    std::vector<PosedPrimitive> out(asset.primitives.size());
+    for (size_t pi = 0; pi < asset.primitives.size(); ++pi) {
+        const GltfPrimitive& prim = asset.primitives[pi];
+        PosedPrimitive& posed = out[pi];
         const GltfNode& node = asset.nodes[prim.node];
         const Mat4& node_world = asset.node_world[prim.node];
         // Joint matrices of this primitive's skin: world from joint times inverse bind.
@@ -175,7 +178,9 @@ ControlMesh skin_mesh(const GltfAsset& asset, const Pose& pose) {
                 joint_matrix.push_back(joint_world[s.joint_of_node.at(skin.joints[k])] *
                                        skin.inverse_bind_matrices[k]);
         }
-        const uint32_t base = uint32_t(out.positions.size());
+        const bool normals = pi < with_normals.size() && with_normals[pi] && !prim.normals.empty();
+        posed.positions.reserve(prim.positions.size());
+        if (normals) posed.normals.reserve(prim.positions.size());
         for (size_t v = 0; v < prim.positions.size(); ++v) {
             Vec3 p = prim.positions[v];
             float total = 0;
@@ -183,22 +188,50 @@ ControlMesh skin_mesh(const GltfAsset& asset, const Pose& pose) {
                 for (float w : prim.weights[v]) total += w;
             if (total > 0) {
                 Vec3 q(0.0f);
+                Mat4 blend;  // the blended joint matrix, whose inverse transpose carries normals
+                if (normals) std::fill(std::begin(blend.m), std::end(blend.m), 0.0f);
                 for (int c = 0; c < 4; ++c) {
                     float w = prim.weights[v][c];
                     if (w == 0) continue;  // an unused slot may name any joint
-                    q += joint_matrix[prim.joints[v][c]].transform_point(p) * (w / total);
+                    const Mat4& m = joint_matrix[prim.joints[v][c]];
+                    q += m.transform_point(p) * (w / total);
+                    if (normals)
+                        for (int e = 0; e < 16; ++e) blend.m[e] += m.m[e] * (w / total);
                 }
-                out.positions.push_back(q);
+                posed.positions.push_back(q);
+                if (normals) posed.normals.push_back(blend.transform_normal(prim.normals[v]));
             } else {
-                out.positions.push_back(node_world.transform_point(p));
+                posed.positions.push_back(node_world.transform_point(p));
+                if (normals) posed.normals.push_back(node_world.transform_normal(prim.normals[v]));
             }
-            if (any_uvs) out.uvs.push_back(prim.uvs.empty() ? Vec2() : prim.uvs[v]);
         }
-        // A mirroring node transform turns counter-clockwise into clockwise: swap two corners
-        // back (skinned vertices are placed by their joints, which the file binds unmirrored).
-        const bool mirrored =
+        // A mirroring node transform turns counter-clockwise into clockwise (skinned vertices
+        // are placed by their joints, which the file binds unmirrored).
+        posed.mirrored =
             joint_matrix.empty() &&
             dot(node_world.column(0), cross(node_world.column(1), node_world.column(2))) < 0;
+    }
+    return out;
+}
+
+ControlMesh control_mesh(const GltfAsset& asset, const std::vector<PosedPrimitive>& posed,
+                         const std::vector<size_t>& primitives) {
+    ControlMesh out;
+    bool any_uvs = false;
+    for (size_t pi : primitives) any_uvs |= !asset.primitives[pi].uvs.empty();
+    for (size_t pi : primitives) {
+        const GltfPrimitive& prim = asset.primitives[pi];
+        const uint32_t base = uint32_t(out.positions.size());
+        out.positions.insert(out.positions.end(), posed[pi].positions.begin(),
+                             posed[pi].positions.end());
+        if (any_uvs) {
+            if (prim.uvs.empty())
+                out.uvs.resize(out.positions.size(), Vec2());
+            else
+                out.uvs.insert(out.uvs.end(), prim.uvs.begin(), prim.uvs.end());
+        }
+        // Swap two corners of a mirrored primitive's triangles back to counter-clockwise.
+        const bool mirrored = posed[pi].mirrored;
         for (size_t t = 0; t < prim.indices.size(); t += 3) {
             out.face_sizes.push_back(3);
             for (int c = 0; c < 3; ++c) {
@@ -209,6 +242,12 @@ ControlMesh skin_mesh(const GltfAsset& asset, const Pose& pose) {
         }
     }
     return out;
+}
+
+ControlMesh skin_mesh(const GltfAsset& asset, const Pose& pose) {
+    std::vector<size_t> all(asset.primitives.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+    return control_mesh(asset, pose_primitives(asset, pose), all);
 }
 
 }  // namespace blanch

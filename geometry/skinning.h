@@ -32,6 +32,24 @@ using Pose = std::map<std::string, Quat>;
 /// that names an unknown joint or holds a zero quaternion.
 ControlMesh skin_mesh(const GltfAsset& asset, const Pose& pose = {});
 
+/// One primitive's vertices in the pose, in world space: positions as skin_mesh places them
+/// and, where asked and the file gives them, its normals carried by the inverse transpose of
+/// the blended joint matrix (or of the node's world transform). `mirrored`: the node's
+/// transform mirrors, so its triangles' corners run clockwise until two are swapped.
+struct PosedPrimitive {
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;  // empty unless asked for and in the file
+    bool mirrored = false;
+};
+/// Every primitive of `asset` posed; `with_normals[i]` asks for primitive i's normals (missing
+/// entries ask for none).
+std::vector<PosedPrimitive> pose_primitives(const GltfAsset& asset, const Pose& pose,
+                                            const std::vector<char>& with_normals = {});
+/// The control mesh of the listed primitives, merged in that order, as skin_mesh builds it
+/// (UVs when any of them has UVs, zeros for the others; counter-clockwise faces).
+ControlMesh control_mesh(const GltfAsset& asset, const std::vector<PosedPrimitive>& posed,
+                         const std::vector<size_t>& primitives);
+
 /// The joints of every skin (node order of first use by a skin), their names and their
 /// skeleton parents (index into the same list, -1 for a root such as the wrist).
 std::vector<std::string> joint_names(const GltfAsset& asset);

@@ -53,7 +53,4 @@ ObjectPose interpolate(const ObjectPose& a, const ObjectPose& b, float t);
 /// triangle's material id is `material_id`. No UVs.
 TriangleMesh object_mesh(const HeldObject& object, int material_id);
 
-/// Appends `b` to `a` (indices offset; UVs padded with zeros when only one side has them).
-void append_mesh(TriangleMesh& a, const TriangleMesh& b);
-
 }  // namespace blanch

@@ -48,6 +48,12 @@ Job parse_job(const std::string& text, const std::string& path, const std::strin
             job.subdivision_scheme != "catmull-clark")
             throw s.error("scheme", "expected \"auto\", \"loop\" or \"catmull-clark\"");
         job.subdivision_level = s.get_int("level", 2, 0, 5);
+        if (s.has("meshes")) {
+            Params m = s.child("meshes");
+            for (const std::string& name : m.keys())
+                job.subdivision_mesh_levels[name] = m.get_int(name, 0, 0, 5);
+            job.subdivision_meshes = m;
+        }
         s.check_unused();
     }
     if (top.has("camera")) {

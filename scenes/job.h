@@ -48,8 +48,13 @@ struct Job {
     std::shared_ptr<const nlohmann::json> doc;  // parsed document; Params below point into it
     std::string scene_path;
     std::string subdivision_scheme = "auto";  // "auto" | "loop" | "catmull-clark"
-    int subdivision_level = 2;
-    std::optional<CameraParams> camera;  // none: the glTF camera, else auto framing
+    int subdivision_level = 2;                // of the skinned meshes (the hand)
+    // "subdivision": {"meshes": {name: level}}: per glTF mesh or node name, a level in place of
+    // the default (subdivision_level when skinned, 0 otherwise); checked against the asset's
+    // names when the scene is built (geometry/render_mesh.h).
+    std::map<std::string, int> subdivision_mesh_levels;
+    std::optional<Params> subdivision_meshes;  // the block itself, for errors at its keys
+    std::optional<CameraParams> camera;        // none: the glTF camera, else auto framing
     // "camera": {"preset": "grasp-nails" | "grasp-side", "fov_deg": 30} (scenes/camera_preset.h):
     // framed on the fingertips when the scene is built; `camera` is then none.
     std::optional<CameraPreset> camera_preset;

@@ -1,12 +1,13 @@
 // Scene construction from a job: skin, refine, BVH, materials, lights, camera.
 #include "scenes/scene.h"
 
+#include <algorithm>
 #include <set>
 
 #include "bsdf/diffuse_material.h"
 #include "core/environment_light.h"
 #include "core/point_light.h"
-#include "geometry/subdivision.h"
+#include "geometry/render_mesh.h"
 #include "scenes/material_registry.h"
 #include "scenes/studio_preset.h"
 
@@ -106,14 +107,30 @@ static CameraParams auto_camera(Vec3 center, float radius) {
     return c;
 }
 
+SubdivisionPlan subdivision_plan(const Job& job, const GltfAsset& asset) {
+    SubdivisionPlan plan;
+    if (job.subdivision_scheme == "loop") plan.scheme = SubdivisionScheme::Loop;
+    if (job.subdivision_scheme == "catmull-clark") plan.scheme = SubdivisionScheme::CatmullClark;
+    plan.skinned_level = job.subdivision_level;
+    plan.mesh_levels = job.subdivision_mesh_levels;
+    if (!job.subdivision_mesh_levels.empty()) {
+        const std::vector<std::string> names = mesh_names(asset);
+        for (const auto& [name, level] : job.subdivision_mesh_levels) {
+            if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+            std::string known;
+            for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+            throw job.subdivision_meshes->error(
+                name, "no mesh or node of that name in " + job.scene_path +
+                          " (it has: " + (known.empty() ? "none with a name" : known) + ")");
+        }
+    }
+    return plan;
+}
+
 Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose,
                   const std::optional<HeldObject>& object) {
     Scene scene;
-    ControlMesh control = skin_mesh(asset, pose);
-    std::optional<SubdivisionScheme> scheme;
-    if (job.subdivision_scheme == "loop") scheme = SubdivisionScheme::Loop;
-    if (job.subdivision_scheme == "catmull-clark") scheme = SubdivisionScheme::CatmullClark;
-    TriangleMesh mesh = refine_mesh(control, scheme, job.subdivision_level);
+    TriangleMesh mesh = render_mesh(asset, pose, subdivision_plan(job, asset));
     int default_material = int(asset.materials.size());
     for (int& id : mesh.material_ids)
         if (id < 0 || id >= default_material) id = default_material;

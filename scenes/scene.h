@@ -9,6 +9,7 @@
 #include "core/light.h"
 #include "geometry/embree_scene.h"
 #include "geometry/gltf.h"
+#include "geometry/render_mesh.h"
 #include "geometry/skinning.h"
 #include "scenes/held_object.h"
 #include "scenes/job.h"
@@ -51,8 +52,11 @@ constexpr const char* kDefaultObjectMaterial =
 std::vector<std::unique_ptr<Material>> create_scene_materials(const Job& job,
                                                               const GltfAsset& asset,
                                                               bool held_object = false);
-/// Skins to `pose`, refines, adds the held object (its triangles, its material last, named by
-/// Scene::object_material), builds the BVH, creates materials and lights.
+/// How the job refines each of the asset's meshes (geometry/render_mesh.h). Throws InputError at
+/// a "subdivision.meshes" key that names no mesh or node of the asset.
+SubdivisionPlan subdivision_plan(const Job& job, const GltfAsset& asset);
+/// Skins to `pose`, refines (subdivision_plan), adds the held object (its triangles, its material
+/// last, named by Scene::object_material), builds the BVH, creates materials and lights.
 Scene build_scene(const Job& job, const GltfAsset& asset, const Pose& pose = {},
                   const std::optional<HeldObject>& object = std::nullopt);
 
