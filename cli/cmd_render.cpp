@@ -1,11 +1,12 @@
 // `blanch render [JOB]`: render a job (or the built-in default) to an image chosen by the
 // output's extension (renders/render_output.h): EXR with AOVs + PNG preview, PNG, TIFF, JPEG
-// or HDR. --time-limit renders progressive rounds and rewrites the output after each; SIGINT
-// and SIGTERM stop the render at the packets in flight and write what was done (exit 130 /
-// 143). --checkpoint saves the render's state every --checkpoint-interval seconds and when it
-// stops early; the same command run again resumes from it (renders/render_checkpoint.h) and
-// the image is bit-identical to an uninterrupted render's; a checkpoint of another job is
-// refused.
+// or HDR. --time-limit renders progressive rounds and rewrites the output after each; every
+// render is progressive, so SIGINT and SIGTERM stop it at the packets in flight once its first
+// round (16 samples a pixel) is complete and write a whole image of what was done, its samples
+// layer counting each pixel's (exit 130 / 143); a second signal ends the process at once.
+// --checkpoint saves the render's state every --checkpoint-interval seconds and when it stops
+// early; the same command run again resumes from it (renders/render_checkpoint.h) and the image is
+// bit-identical to an uninterrupted render's; a checkpoint of another job is refused.
 #include <atomic>
 #include <csignal>
 #include <cstdio>

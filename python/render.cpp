@@ -2,7 +2,7 @@
 // (scenes/scene.h's build_scene, renders/render_image.h), the film handed to numpy without a
 // copy, written by the CLI's output rules (renders/render_output.h). The render runs without
 // the GIL on a worker thread (python/interruptible.h); Ctrl-C or a progress callable that
-// raises cancels it through RenderOptions::cancel, the flag blanch render's SIGINT sets.
+// raises stops it at once through RenderOptions::abort (the film is discarded: it raises).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -67,7 +67,7 @@ RenderResult render_job(Job job, int threads, const py::object& progress, bool q
     RenderOptions ro;
     ro.threads = threads;
     ro.quiet = quiet;
-    ro.cancel = &cancel;
+    ro.abort = &cancel;
     const uint64_t total =
         uint64_t(job.render.width) * uint64_t(job.render.height) * uint64_t(job.render.spp);
     std::atomic<uint64_t> done{0};

@@ -76,7 +76,7 @@ void bind_trace(py::module_& m) {
                 j.camera.reset();
             }
             std::atomic<bool> cancel{false};
-            t.render.cancel = &cancel;
+            t.render.abort = &cancel;
             std::function<TraceRenderResult()> work = [&] {
                 std::ostream quiet_log(nullptr);
                 return render_trace(j, t, quiet ? quiet_log : std::cerr);
@@ -133,7 +133,7 @@ void bind_trace(py::module_& m) {
             ro.threads = threads;
             ro.quiet = quiet;
             ro.label = "compare";
-            ro.cancel = &cancel;
+            ro.abort = &cancel;
             std::function<CompareResult()> work = [&] { return compare_modes(j, dir, ro); };
             CompareResult r = run_interruptible(work, cancel, py::none());
             py::object d = json_file(fs::path(dir) / "compare.json");

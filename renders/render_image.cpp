@@ -189,7 +189,8 @@ class RenderLoop {
     void start_or_resume();
     bool render_pass(size_t round, int end);
     void render_tile(int tile, size_t round, int end, Sampler& sampler);
-    int render_pixel(int x, int y, int end, Sampler& sampler, TileCounts& counts);
+    int render_pixel(int x, int y, size_t round, int end, Sampler& sampler, TileCounts& counts);
+    bool cancelled(size_t round) const;
     void trace_packet(int x, int y, int s0, int n, Sampler& sampler, PixelSums& p,
                       TileCounts& counts);
     bool out_of_time(size_t round) const;
@@ -241,7 +242,7 @@ RenderSettings window_settings(const RenderSettings& rs, const PixelRect& window
 
 bool progressive_render(const RenderSettings& rs, const RenderOptions& opt) {
     return rs.noise_threshold > 0 || opt.time_limit_s > 0 || bool(opt.on_round) ||
-           bool(opt.on_checkpoint) || opt.resume;
+           bool(opt.on_checkpoint) || opt.resume || opt.cancel;
 }
 
 RenderLoop::RenderLoop(const Scene& scene, const RenderSettings& rs, const RenderOptions& opt,
@@ -344,9 +345,15 @@ bool RenderLoop::out_of_time(size_t round) const {
     return round > 0 && opt_.time_limit_s > 0 && progress_.elapsed_s() >= opt_.time_limit_s;
 }
 
+// So does a cancel: it stops a later round at a tile or (in render_pixel) at a packet. An
+// abort stops any round.
+bool RenderLoop::cancelled(size_t round) const {
+    return (opt_.abort && opt_.abort->load(std::memory_order_relaxed)) ||
+           (round > 0 && opt_.cancel && opt_.cancel->load(std::memory_order_relaxed));
+}
+
 void RenderLoop::render_tile(int tile, size_t round, int end, Sampler& sampler) {
-    // A cancel stops anywhere, at a tile or (in render_pixel) at a packet.
-    if ((opt_.cancel && opt_.cancel->load()) || out_of_time(round)) {
+    if (cancelled(round) || out_of_time(round)) {
         stopped_ = true;
         return;
     }
@@ -355,7 +362,7 @@ void RenderLoop::render_tile(int tile, size_t round, int end, Sampler& sampler) 
     const int y1 = std::min(y0 + kTile, window_.height());
     TileCounts counts;
     for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) render_pixel(x, y, end, sampler, counts);
+        for (int x = x0; x < x1; ++x) render_pixel(x, y, round, end, sampler, counts);
     rays_ += counts.rays;
     invalid_ += counts.invalid;
     round_samples_ += counts.samples;
@@ -365,14 +372,15 @@ void RenderLoop::render_tile(int tile, size_t round, int end, Sampler& sampler) 
 // Takes a pixel (x, y of the window) from its own sample count up to `end`, a camera packet at a
 // time; a cancel or a checkpoint's pause stops it between packets, and it keeps the packets it
 // finished. Returns the samples it took.
-int RenderLoop::render_pixel(int x, int y, int end, Sampler& sampler, TileCounts& counts) {
+int RenderLoop::render_pixel(int x, int y, size_t round, int end, Sampler& sampler,
+                             TileCounts& counts) {
     const size_t pi = size_t(y) * size_t(window_.width()) + size_t(x);
     PixelSums& p = st_.sums[pi];
     const int start = int(p.n);
     if (!st_.active[pi] || start >= end) return 0;
     int taken = end;
     for (int s0 = start; s0 < end; s0 += kPacket) {
-        if (opt_.cancel && opt_.cancel->load(std::memory_order_relaxed)) {
+        if (cancelled(round)) {
             taken = s0;
             stopped_ = true;
             break;

@@ -5,11 +5,11 @@
 //
 // Rounds: a plain render is one round of `spp` samples. Adaptive sampling
 // (RenderSettings::noise_threshold > 0) and progressive rendering (a time limit, a per-round
-// callback) take the samples in rounds of multiples of 16 (one camera packet), so the same
-// pixel gets the same packets either way: a threshold of 0 gives the plain render bit for bit.
-// After each round every pixel's noise is estimated from its even and odd samples (two
-// interleaved half buffers, as Cycles' adaptive sampler does), and RenderSettings::noise_metric
-// says what the threshold T bounds:
+// callback, a cancel flag: an interrupted render is a whole image) take the samples in rounds of
+// multiples of 16 (one camera packet), so the same pixel gets the same packets either way: a
+// threshold of 0 gives the plain render bit for bit. After each round every pixel's noise is
+// estimated from its even and odd samples (two interleaved half buffers, as Cycles' adaptive
+// sampler does), and RenderSettings::noise_metric says what the threshold T bounds:
 // - image (default): the image's RMS error relative to its mean brightness mu. Each pixel
 //   takes n_i ∝ sigma_i samples (Neyman allocation, the least summed squared error for the
 //   samples taken), sigma_i the per-sample noise of its 8 neighbours, with the constant
@@ -52,8 +52,14 @@ struct RenderOptions {
     /// > 0: render progressive rounds and stop after the round (or, in the first round, the
     /// tile) during which this many seconds have passed; the film holds what was done.
     double time_limit_s = 0;
-    /// Set from another thread (a signal handler) to stop after the tiles in flight.
+    /// Set from another thread (a signal handler) to stop the render: at the next camera
+    /// packet once the first round is complete, so that every pixel holds at least the rounds
+    /// completed before it and the image is whole. A render given a cancel flag renders
+    /// progressive rounds (which, uncancelled, give the plain render bit for bit).
     const std::atomic<bool>* cancel = nullptr;
+    /// Set to stop at the next camera packet even in the first round (the caller discards the
+    /// film: the Python module's KeyboardInterrupt). The pixels not reached keep no samples.
+    const std::atomic<bool>* abort = nullptr;
     /// Counts the render's progress as its progress bar does (samples taken, and those a
     /// resumed or adaptive render will not take), out of width x height x spp, for a caller
     /// polling from another thread (the Python module's progress callable).

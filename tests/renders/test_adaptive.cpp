@@ -282,13 +282,21 @@ TEST(Adaptive, ATimeLimitOrACancelStopsWithAValidFilm) {
     EXPECT_EQ(calls, 1);
     const int samples = channel(r.film, "samples");
     for (size_t p = 0; p < size_t(kW) * kH; ++p) EXPECT_EQ(at(r.film, samples, p), 16.0f);
-    std::atomic<bool> cancel{true};
-    RenderOptions cancelled;
-    cancelled.cancel = &cancel;
-    RenderResult c = render(s, settings(64, 1), cancelled);
+    std::atomic<bool> stop{true};
+    RenderOptions aborted;
+    aborted.abort = &stop;
+    RenderResult c = render(s, settings(64, 1), aborted);
     EXPECT_TRUE(c.stats.stopped_early);
     EXPECT_EQ(c.stats.samples, 0u);
     for (float v : c.film.pixels) EXPECT_TRUE(std::isfinite(v));
+    // A cancel (Ctrl-C) lets the first round complete: every pixel has its 16 samples, and
+    // says so.
+    RenderOptions cancelled;
+    cancelled.cancel = &stop;
+    RenderResult k = render(s, settings(64, 1), cancelled);
+    EXPECT_TRUE(k.stats.stopped_early);
+    EXPECT_EQ(k.stats.samples, uint64_t(16) * kW * kH);
+    for (size_t p = 0; p < size_t(kW) * kH; ++p) EXPECT_EQ(at(k.film, samples, p), 16.0f);
 }
 
 // Through the binary: --time-limit ends a render of a million spp in time with the samples
