@@ -40,12 +40,18 @@ int cmd_synth(const Args& args) {
     p.option("--vary", "LIST",
              "contact state varied per example: any of cop,spread,dip (default none: force only)",
              &vary);
+    p.flag("--force-only",
+           "a load cell's capture: forces.csv with the force alone (no cop_* columns) and no "
+           "pressure/ grids; fit then fits a force-only model",
+           &o.force_only);
     bool quiet = false;
     p.flag("-q,--quiet", "no progress on stderr", &quiet);
     if (!p.parse(args)) return 0;
     check_folder_output("synth", o.out_dir);
     const OutputFolder folder("synth", o.out_dir, {"truth.json"}, FolderUse::Replace, quiet);
     if (!vary.empty()) fitting::parse_synth_vary(vary, o);
+    if (o.force_only && !vary.empty())
+        throw UsageError("--force-only writes no contact state: not with --vary");
     long long w = 0, h = 0;  // wide, so a huge size is refused rather than wrapped
     if (std::sscanf(size.c_str(), "%lldx%lld", &w, &h) != 2)
         throw UsageError("--size: expected WxH, got '" + size + "'");

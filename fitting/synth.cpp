@@ -400,6 +400,7 @@ void render_shot(const SynthOptions& o, const Subject& s, Rgb sigma, uint64_t te
 
 // forces.csv: the header, then one row per shot, with the varied columns only.
 std::string forces_csv_header(const SynthOptions& o) {
+    if (o.force_only) return "image,force_n\n";
     std::string h = "image,force_n,cop_x_mm,cop_y_mm";
     if (o.vary_spread) h += ",spread_mm";
     if (o.vary_dip) h += ",dip_deg";
@@ -409,6 +410,10 @@ std::string forces_csv_header(const SynthOptions& o) {
 std::string forces_csv_row(const SynthOptions& o, const std::string& stem, double force,
                            const ShotContact& c) {
     char line[200];
+    if (o.force_only) {
+        std::snprintf(line, sizeof line, "%s.png,%.9g\n", stem.c_str(), force);
+        return line;
+    }
     std::snprintf(line, sizeof line, "%s.png,%.9g,%.4f,%.4f", stem.c_str(), force, c.cop_x,
                   c.cop_y);
     std::string row = line;
@@ -445,7 +450,7 @@ void write_synthetic_set(const SynthOptions& o) {
     const Subject s = subject(o.subject);
     const Rgb sigma = normalize(s.sigma_h);
     const ImagePlane f{o.width, o.height, 0.5 * std::min(o.width, o.height)};
-    fs::create_directories(fs::path(o.out_dir) / "pressure");
+    if (!o.force_only) fs::create_directories(fs::path(o.out_dir) / "pressure");
     fs::create_directories(fs::path(o.out_dir) / "truth");
     const uint64_t tex_seed = mix(o.seed * 31 + uint64_t(o.subject));
 
@@ -464,8 +469,9 @@ void write_synthetic_set(const SynthOptions& o) {
         render_shot(o, s, sigma, tex_seed, f, i, force, cam, contact.cs, px, dq);
         write_png16((fs::path(o.out_dir) / (stem + ".png")).string(), f.W, f.H, px, o.bits);
         write_exr((fs::path(o.out_dir) / "truth" / ("dq_" + stem + ".exr")).string(), dq);
-        write_text_file((fs::path(o.out_dir) / "pressure" / (stem + ".csv")).string(),
-                        format_pressure_csv(contact.grid));
+        if (!o.force_only)
+            write_text_file((fs::path(o.out_dir) / "pressure" / (stem + ".csv")).string(),
+                            format_pressure_csv(contact.grid));
         csv += forces_csv_row(o, stem, force, contact);
         truth["examples"].push_back(truth_example(stem, force, cam, contact));
     }

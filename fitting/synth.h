@@ -30,6 +30,9 @@ struct SynthOptions {
     // state"): the true blood change then moves with the centre of pressure, narrows as the
     // contact sharpens and shifts with DIP flexion. All off: the force-only capture.
     bool vary_cop = false, vary_spread = false, vary_dip = false;
+    // A load cell's capture (`--force-only`): forces.csv has the force alone (no cop_* columns)
+    // and there are no pressure/ grids, so a fit finds no contact state to use.
+    bool force_only = false;
     /// Called before each stage ("truth", then example i of count) for progress; may be empty.
     std::function<void(int done, int total, const std::string& stage)> progress;
 };

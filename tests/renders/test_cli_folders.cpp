@@ -51,6 +51,29 @@ TEST(CliFolders, SynthOverAnEarlierSetReplacesItAsASetAndFitReadsIt) {
     EXPECT_EQ(r.err, "") << "-q says nothing, not even that it replaces";
 }
 
+// A load cell's capture (synth --force-only): no cop_* columns and no pressure grids, so fit
+// fits the force-only model and validate writes no contact-state figure.
+TEST(CliFolders, ForceOnlyCaptureFitsAForceOnlyModel) {
+    const fs::path d = blanch::testing::scratch_dir("folders_force_only", true);
+    CliResult r = run_blanch_in(d, "synth -q --force-only -o cap --count 6 --size 48x48");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::ifstream csv(d / "cap/forces.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "image,force_n");
+    EXPECT_FALSE(fs::exists(d / "cap/pressure"));
+    r = run_blanch_in(d, "fit -q cap -o model --res 32 --no-report");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::ifstream model(d / "model/model.json");
+    const std::string text((std::istreambuf_iterator<char>(model)), {});
+    EXPECT_EQ(text.find("contact_spline"), std::string::npos) << "a contact-state model";
+    r = run_blanch_in(d, "validate -q cap -o val --res 32");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(d / "val/validation.png"));
+    EXPECT_FALSE(fs::exists(d / "val/validation_contact.png"));
+    EXPECT_EQ(run_blanch_in(d, "synth -q --force-only --vary cop -o cap2 --count 2").code, 2);
+}
+
 TEST(CliFolders, AFolderOfOtherFilesIsRefusedBeforeAnyWorkAndKept) {
     const fs::path d = blanch::testing::scratch_dir("folders_refuse", true);
     fs::create_directories(d / "mine");
