@@ -4,7 +4,9 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "cli/data_dir.h"
 #include "cli/render_setup.h"
+#include "cli/version.h"
 #include "geometry/skinning.h"
 #include "scenes/scene.h"
 
@@ -18,7 +20,17 @@ int cmd_info(const Args& args) {
         "joints (world positions, rest pose), the refined mesh and its bounds, the camera and "
         "lights.");
     p.positional("JOB", "job file (JSON); default: the built-in hand job", &o.job_path, false);
+    bool paths = false;
+    p.flag("--paths",
+           "print the version and the data folder in use (its jobs/ and models/), and nothing "
+           "else",
+           &paths);
     if (!p.parse(args)) return 0;
+    if (paths) {
+        std::printf("version: %s\ndata: %s\njobs: %s\nmodels: %s\n", version_text().c_str(),
+                    data_dir().c_str(), data_path("jobs").c_str(), data_path("models").c_str());
+        return 0;
+    }
     Job job = load_job_with_overrides(o);
     GltfAsset asset = load_scene_asset(job);
     std::printf("scene: %s\n", job.scene_path.c_str());

@@ -19,6 +19,23 @@ using blanch::testing::CliResult;
 using blanch::testing::run_blanch_in;
 using blanch::testing::source_dir;
 
+// An installed layout: `info --paths` names the data folder in use, $BLANCH_DATA's when set.
+TEST(CliConsistency, InfoPathsPrintsTheDataFolderInUse) {
+    const fs::path d = blanch::testing::scratch_dir("info_paths", true);
+    CliResult r = run_blanch_in(d, "info --paths");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string data = blanch::testing::build_dir() + "/share/blanch";
+    EXPECT_NE(r.out.find("data: " + data + "\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("jobs: " + data + "/jobs\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("models: " + data + "/models\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("version: blanch "), std::string::npos) << r.out;
+    r = run_blanch_in(
+        d, "info --paths",
+        "env BLANCH_DATA=" + source_dir() + "/scenes " + blanch::testing::blanch_binary());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("data: " + source_dir() + "/scenes\n"), std::string::npos) << r.out;
+}
+
 TEST(CliConsistency, HelpCmdIsTheCommandsHelp) {
     const fs::path d = blanch::testing::scratch_dir("consistency_help", true);
     for (const char* cmd : {"fit", "render", "trace"}) {
