@@ -114,8 +114,19 @@ RenderedJob render_and_write(const Job& job, const RenderOptions& ro, const Outp
     return r;
 }
 
+// A bare job name that is not a file here (`blanch render subsurface.json`) is looked up in
+// the data folder's jobs/, and the file used is said.
+static std::string resolve_job_path(const std::string& path, bool quiet) {
+    if (path.empty() || fs::exists(path) || fs::path(path).has_parent_path()) return path;
+    const std::string shipped = data_path("jobs/" + path);
+    if (!fs::is_regular_file(shipped)) return path;
+    if (!quiet) std::cerr << "blanch: " << path << " is not here; using " << shipped << "\n";
+    return shipped;
+}
+
 Job load_job_with_overrides(const JobOverrides& o) {
-    Job job = o.job_path.empty() ? default_job(data_dir()) : load_job(o.job_path);
+    Job job = o.job_path.empty() ? default_job(data_dir())
+                                 : load_job(resolve_job_path(o.job_path, o.quiet));
     if (!o.output.empty())
         job.output = o.output;
     else if (job.output.empty())

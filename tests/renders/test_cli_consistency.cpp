@@ -36,6 +36,19 @@ TEST(CliConsistency, InfoPathsPrintsTheDataFolderInUse) {
     EXPECT_NE(r.out.find("data: " + source_dir() + "/scenes\n"), std::string::npos) << r.out;
 }
 
+// A job name that is not a file in the working directory is the data folder's shipped job.
+TEST(CliConsistency, ABareJobNameIsLookedUpInTheDataFoldersJobs) {
+    const fs::path d = blanch::testing::scratch_dir("job_lookup", true);
+    CliResult r = run_blanch_in(d, "render diffuse.json --res 8x8 --spp 1 -o d.exr");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(
+        r.err.find("using " + blanch::testing::build_dir() + "/share/blanch/jobs/diffuse.json"),
+        std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::exists(d / "d.exr"));
+    EXPECT_EQ(run_blanch_in(d, "render -q nosuch.json --res 8x8 --spp 1").code, 2);
+}
+
 TEST(CliConsistency, HelpCmdIsTheCommandsHelp) {
     const fs::path d = blanch::testing::scratch_dir("consistency_help", true);
     for (const char* cmd : {"fit", "render", "trace"}) {
