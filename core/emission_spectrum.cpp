@@ -32,22 +32,18 @@ EmissionSpectrum EmissionSpectrum::table(std::vector<std::pair<float, float>> nm
 
 EmissionSpectrum::EmissionSpectrum(Kind kind, std::vector<std::pair<float, float>> nm_value)
     : kind_(kind), table_(std::move(nm_value)) {
-    Vec3 xyz;
-    double y = 0;
+    // Trapezoid rule at 1 nm: X, Y, Z of the raw spectrum and ∫ ȳ dλ.
+    double x = 0, y = 0, z = 0, ybar = 0;
     for (int nm = int(kCieFirstNm); nm <= int(kCieLastNm); ++nm) {
-        const float w = nm == int(kCieFirstNm) || nm == int(kCieLastNm) ? 0.5f : 1.0f;
+        const double w = nm == int(kCieFirstNm) || nm == int(kCieLastNm) ? 0.5 : 1.0;
         const Vec3 cmf = cie_1931_xyz(float(nm));
-        const float s = raw(float(nm));
-        xyz += cmf * (s * w);
-        y += double(cmf.y) * s * w;
+        const double s = raw(float(nm)) * w;
+        x += cmf.x * s, y += cmf.y * s, z += cmf.z * s, ybar += cmf.y * w;
     }
-    double ybar = 0;
-    for (int nm = int(kCieFirstNm); nm <= int(kCieLastNm); ++nm)
-        ybar += double(cie_1931_xyz(float(nm)).y) *
-                (nm == int(kCieFirstNm) || nm == int(kCieLastNm) ? 0.5 : 1.0);
     scale_ = y > 0 ? float(ybar / y) : 0.0f;
-    const Rgb c = xyz_to_linear_srgb(xyz * float(scale_ / ybar));
+    const Rgb c = y > 0 ? xyz_to_linear_srgb(Vec3(float(x / y), 1.0f, float(z / y))) : Rgb(0.0f);
     srgb_ = Rgb(std::max(c.x, 0.0f), std::max(c.y, 0.0f), std::max(c.z, 0.0f));
+    srgb_luminance_ = luminance(srgb_);
 }
 
 float EmissionSpectrum::raw(float lambda_nm) const {

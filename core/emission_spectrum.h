@@ -36,6 +36,8 @@ class EmissionSpectrum {
     /// outside the sRGB gamut; its negative components are set to 0 (RGB mode cannot emit
     /// them), so its luminance is then a little above 1.
     Rgb linear_srgb() const { return srgb_; }
+    /// The luminance of linear_srgb(): 1, or a little more for a clamped band.
+    float linear_srgb_luminance() const { return srgb_luminance_; }
 
   private:
     EmissionSpectrum(Kind kind, std::vector<std::pair<float, float>> nm_value);
@@ -44,6 +46,7 @@ class EmissionSpectrum {
     std::vector<std::pair<float, float>> table_;
     float scale_ = 1;  // 1 / Y of the raw spectrum
     Rgb srgb_;
+    float srgb_luminance_ = 0;
 };
 
 }  // namespace blanch

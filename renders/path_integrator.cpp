@@ -24,7 +24,7 @@ namespace {
 Rgb light_emission_at_wavelengths(const Light& light, Rgb rgb, const WavelengthSet<3>& w) {
     const EmissionSpectrum* spectrum = light.spectrum();
     if (!spectrum) return emission_at_wavelengths(rgb, w);
-    const float unit = luminance(spectrum->linear_srgb());
+    const float unit = spectrum->linear_srgb_luminance();
     return unit > 0 ? spectrum->at(w) * (luminance(rgb) / unit) : Rgb(0.0f);
 }
 

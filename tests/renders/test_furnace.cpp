@@ -100,10 +100,7 @@ std::pair<TriangleMesh, double> open_sphere(float hole_deg) {
 // Looking into the hole from outside: every camera ray passes through the opening (rim at
 // 11° off axis) and lands on the inner wall.
 CameraParams into_the_hole() {
-    CameraParams c;
-    c.from = Vec3(0, 0, 4);
-    c.at = Vec3(0, 0, 0);
-    c.up = Vec3(0, 1, 0);
+    CameraParams c = looking_at_origin();
     c.fov_deg = 16;
     return c;
 }

@@ -230,9 +230,11 @@ TEST(Job, LightSpectrumIsNamedOrTabulatedWithOneLuminance) {
     ASSERT_NE(j.lights[1]->spectrum(), nullptr);
     EXPECT_EQ(j.lights[1]->spectrum()->kind(), EmissionSpectrum::Kind::Table);
     EXPECT_EQ(j.lights[2]->spectrum(), nullptr);
-    // A's colour at luminance 20: reddish, luminance 20.
-    const float power_a = j.lights[0]->power(Vec3(0), 1);
-    EXPECT_GT(power_a, 0.0f);
+    // The radiance is the luminance: the sphere (radius 0.05 m by default) of A at 20 emits
+    // 4 pi^2 r^2 x 20 of luminous power, as a grey sphere of radiance 20 would (A lies in the
+    // sRGB gamut, so its colour is not clamped).
+    const double kPi = 3.14159265358979;
+    EXPECT_NEAR(j.lights[0]->power(Vec3(0), 1), 4 * kPi * kPi * 0.05 * 0.05 * 20, 1e-3);
     for (const char* bad :
          {R"("spectrum": "F11")", R"("spectrum": 5)", R"("spectrum": [[500, 1]])",
           R"("spectrum": [[500, 1], [490, 1]])", R"("spectrum": [[500, "x"], [510, 1]])",
